@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// Each subcommand lives in its own cmd_*.cpp and registers itself on the root app.
+/// Exit codes (documented in README.md): 0 success, 1 internal error, 2 bad input,
+/// 3 the task ran but failed (no path found, flight unstable or collided, regression).
+
+#include <CLI/CLI.hpp>
+
+namespace limbic::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternalError = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitTaskFailed = 3;
+
+/// Each add*Command registers a subcommand whose callback does the work and stores the
+/// process exit code in `exit_code`. A callback may throw std::invalid_argument for bad input
+/// (exit 2); any other exception is an internal error (exit 1).
+void addWorldCommand(CLI::App& root, int& exit_code);
+
+}  // namespace limbic::app

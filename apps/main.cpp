@@ -1,0 +1,36 @@
+// limbic: command-line shell over the library. Parses arguments, runs one subcommand,
+// maps failures to the exit codes documented in apps/commands.h.
+#include <iostream>
+#include <stdexcept>
+
+#include "apps/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace limbic::app;
+  CLI::App root{"limbic: BEL path planning and control co-design for quadrotors"};
+  root.set_version_flag("--version", std::string("limbic ") + LIMBIC_VERSION);
+  root.require_subcommand(1);
+
+  int exit_code = kExitOk;
+  addWorldCommand(root, exit_code);
+
+  try {
+    root.parse(argc, argv);
+    return exit_code;
+  } catch (const CLI::CallForHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "limbic: " << e.what() << " (see --help)\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "limbic: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "limbic: internal error: " << e.what() << "\n";
+    return kExitInternalError;
+  }
+}

@@ -1,0 +1,9 @@
+add_library(limbic_geometry
+  world.cpp
+  collision_checker.cpp
+)
+add_library(limbic::geometry ALIAS limbic_geometry)
+target_include_directories(limbic_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(limbic_geometry
+  PUBLIC Eigen3::Eigen
+  PRIVATE fcl assimp::assimp yaml-cpp)

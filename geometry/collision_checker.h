@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// The one collision/distance service every planner and every flight check uses.
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "geometry/world.h"
+
+namespace limbic {
+
+/// The robot's collision body, centred on its position. A sphere always; a box (axis-aligned
+/// in the world frame, since the planners reason about positions only) when half_extents is set.
+struct RobotBody {
+  double radius_m = 0.3;
+  std::optional<Eigen::Vector3d> box_half_extents_m;
+  /// Sphere of the given radius; throws std::invalid_argument if radius <= 0 or not finite.
+  static RobotBody sphere(double radius_m);
+  /// Radius of the bounding sphere (what segment sampling resolution is derived from).
+  double boundingRadius() const;
+};
+
+/// Nearest obstacle to the robot body. distance_m is negative or zero when in collision.
+struct ClearanceResult {
+  double distance_m = 0.0;
+  Eigen::Vector3d nearest_obstacle_point = Eigen::Vector3d::Zero();
+  /// Unit vector from the nearest obstacle point towards the robot (repulsion direction).
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  bool found = false;  ///< false when no obstacle is within max_range_m
+};
+
+/// First place a path leaves free space.
+struct PathViolation {
+  std::size_t segment = 0;           ///< index i of segment (waypoint i -> i + 1); waypoint i if
+                                     ///< the path has a single point
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  enum class Reason { kOutOfBounds, kCollision } reason = Reason::kCollision;
+};
+
+/// Query counters; planners report them as "collision checks".
+struct QueryCounts {
+  std::uint64_t point_checks = 0;
+  std::uint64_t distance_queries = 0;
+  std::uint64_t segment_checks = 0;
+};
+
+/// Which obstacles a query sees. Online co-design knows obstacles only within a sensing range.
+struct QueryScope {
+  double time_s = 0.0;            ///< moving obstacles are placed at this time
+  bool include_moving = true;
+  double max_range_m = std::numeric_limits<double>::infinity();
+};
+
+/// Collision queries for one robot body in one world. All methods are const and safe to call
+/// from several threads at once (FCL is called with per-call transforms; counters are atomic).
+/// A point outside the world bounds is never free; a point inside a closed mesh is not free.
+class CollisionChecker {
+ public:
+  CollisionChecker(std::shared_ptr<const World> world, RobotBody body);
+
+  const World& world() const { return *world_; }
+  const RobotBody& body() const { return body_; }
+
+  bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
+  ClearanceResult clearance(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
+  /// Segment a -> b, sampled no coarser than bounding radius / 2 (both ends included).
+  bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   const QueryScope& scope = {}) const;
+  /// Resolution used by segmentFree.
+  double segmentResolution() const;
+  /// Every waypoint and segment of the path; nullopt when the whole path is free.
+  std::optional<PathViolation> validatePath(const std::vector<Eigen::Vector3d>& path,
+                                            const QueryScope& scope = {}) const;
+
+  QueryCounts counts() const;
+  void resetCounts() const;
+
+ private:
+  std::shared_ptr<const World> world_;
+  RobotBody body_;
+  mutable std::atomic<std::uint64_t> point_checks_{0};
+  mutable std::atomic<std::uint64_t> distance_queries_{0};
+  mutable std::atomic<std::uint64_t> segment_checks_{0};
+};
+
+}  // namespace limbic

@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// A 3-D world: axis-aligned bounds, static obstacles (meshes loaded through assimp and
+/// primitive shapes), moving obstacles and named start/goal queries, read from YAML.
+/// FCL and assimp stay behind this header (pimpl); nothing outside geometry/ includes them.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace limbic {
+
+/// Axis-aligned box; invariant: min <= max component-wise.
+struct Bounds {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+
+  bool contains(const Eigen::Vector3d& p) const {
+    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
+  }
+  Eigen::Vector3d extent() const { return max - min; }
+};
+
+/// A named start/goal pair; robot_radius_m is the query's own robot size when the file gives one.
+struct Query {
+  std::string name;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  std::optional<double> robot_radius_m;
+};
+
+enum class ShapeKind { kMesh, kBox, kSphere, kCylinder };
+enum class MotionKind { kBackAndForth, kCircle, kWaypointLoop };
+
+/// What an obstacle is, for summaries and plots (geometry itself lives in the FCL models).
+struct ObstacleInfo {
+  std::string name;
+  ShapeKind shape = ShapeKind::kMesh;
+  std::size_t triangles = 0;                  ///< triangles after loading (0 for primitives)
+  Eigen::AlignedBox3d world_aabb;             ///< at t = 0 for moving obstacles
+  std::optional<MotionKind> motion;           ///< set for moving obstacles only
+};
+
+/// Thrown for every malformed world: the message names the file and the field.
+class WorldError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class World {
+ public:
+  /// Loads a world file; mesh paths are relative to the file. Throws WorldError.
+  static std::shared_ptr<const World> load(const std::string& yaml_path);
+
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const std::string& name() const;
+  const std::string& sourcePath() const;
+  const Bounds& bounds() const;
+  const std::vector<Query>& queries() const;
+  /// Throws WorldError naming the world and the unknown query.
+  const Query& query(const std::string& name) const;
+  /// Robot radius used when a query does not give its own (file key `robot_radius`).
+  double defaultRobotRadius() const;
+
+  const std::vector<ObstacleInfo>& staticObstacles() const;
+  const std::vector<ObstacleInfo>& movingObstacles() const;
+  std::size_t triangleCount() const;
+  /// Pose of moving obstacle `index` at time t_s (seconds since the world's t = 0).
+  Eigen::Isometry3d movingObstaclePose(std::size_t index, double t_s) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace limbic

@@ -1,0 +1,26 @@
+#!/bin/sh
+# Installs the Debian 12 packages limbic needs, skipping those already present.
+# Idempotent: running it twice installs nothing the second time.
+set -eu
+
+PACKAGES="build-essential cmake pkg-config
+libeigen3-dev libfcl-dev libccd-dev libassimp-dev
+libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+libgtest-dev libgmock-dev libbenchmark-dev
+python3 python3-matplotlib python3-numpy ompl-demos"
+
+missing=""
+for p in $PACKAGES; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+
+if [ -n "$missing" ]; then
+  echo "setup: installing$missing" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing >/dev/null
+else
+  echo "setup: all packages present" >&2
+fi

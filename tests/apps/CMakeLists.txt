@@ -1,0 +1,1 @@
+# Tests of limbic::apps; one file per concept.

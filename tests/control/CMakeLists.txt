@@ -1,0 +1,1 @@
+# Tests of limbic::control; one file per concept.

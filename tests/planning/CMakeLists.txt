@@ -1,0 +1,1 @@
+# Tests of limbic::planning; one file per concept.
