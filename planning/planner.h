@@ -1,0 +1,73 @@
+#pragma once
+/// \file
+/// The planner family: one problem type in, one result type out, planners made by name.
+/// Planners never print; apps format their results.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/collision_checker.h"
+
+namespace limbic {
+
+using Path = std::vector<Eigen::Vector3d>;
+
+/// Mirrors ompl::base::PlannerStatus where it matters to a user.
+enum class PlannerStatus {
+  kExactSolution,        ///< path from start to within goal tolerance, every segment checked
+  kApproximateSolution,  ///< best effort that stops short of the goal; never a success
+  kTimeout,              ///< time or iteration budget spent with nothing to return
+  kInfeasible,           ///< the planner proved (to its resolution) that no path exists
+  kInvalidInput,         ///< start or goal outside the bounds or in collision
+};
+
+std::string toString(PlannerStatus status);
+
+/// Everything a planner needs. The checker carries the world and the robot body, and it is the
+/// same object for every planner so their collision-check counts compare.
+struct PlanningProblem {
+  std::shared_ptr<const CollisionChecker> checker;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  double goal_tolerance_m = 0.05;
+  double time_limit_s = 5.0;
+  std::uint64_t seed = 1;
+};
+
+struct PlannerStats {
+  double planning_time_s = 0.0;
+  std::uint64_t collision_checks = 0;  ///< point + segment + distance queries of this solve
+  std::uint64_t iterations = 0;
+};
+
+struct PlanResult {
+  PlannerStatus status = PlannerStatus::kTimeout;
+  Path path;  ///< start ... goal for an exact solution
+  PlannerStats stats;
+  bool success() const { return status == PlannerStatus::kExactSolution; }
+};
+
+/// Planner parameters declared by name (OMPL style), so configs and logs can list them.
+using PlannerParams = std::map<std::string, std::string>;
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  /// Parameters in effect, by name, as they would be given back to the registry.
+  virtual PlannerParams params() const = 0;
+  /// Solves one problem. Deterministic for a given problem.seed.
+  virtual PlanResult solve(const PlanningProblem& problem) = 0;
+};
+
+/// Makes planners by name. Each planner family registers its names in one place
+/// (planner_registry.cpp); unknown names or parameters throw std::invalid_argument.
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& params = {});
+std::vector<std::string> plannerNames();
+
+}  // namespace limbic

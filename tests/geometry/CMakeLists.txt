@@ -1,0 +1,1 @@
+# Tests of limbic::geometry; one file per concept.
