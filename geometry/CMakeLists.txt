@@ -1,4 +1,8 @@
 add_library(limbic_geometry
+  triangle_mesh.cpp
+  mesh_loader.cpp
+  motion.cpp
+  solid_geometry.cpp
   world.cpp
   collision_checker.cpp
 )

@@ -1,0 +1,212 @@
+#include "geometry/collision_checker.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "geometry/world_impl.h"
+
+namespace limbic {
+
+RobotBody RobotBody::sphere(double radius_m) {
+  if (!(radius_m > 0.0) || !std::isfinite(radius_m)) {
+    throw std::invalid_argument("robot radius must be a positive number");
+  }
+  RobotBody body;
+  body.radius_m = radius_m;
+  return body;
+}
+
+double RobotBody::boundingRadius() const {
+  return box_half_extents_m ? box_half_extents_m->norm() : radius_m;
+}
+
+struct CollisionChecker::BodyModel {
+  /// Radius of the sphere used to measure point-to-mesh distances (FCL has no point shape);
+  /// it is added back to every distance, so results are exact to FCL's tolerance.
+  static constexpr double kProbeRadius_m = 1e-6;
+
+  explicit BodyModel(const RobotBody& body)
+      : is_sphere(!body.box_half_extents_m), bounding_radius_m(body.boundingRadius()) {
+    if (is_sphere) {
+      shape = std::make_shared<fcl::Sphered>(body.radius_m);
+    } else {
+      shape = std::make_shared<fcl::Boxd>(2.0 * *body.box_half_extents_m);
+    }
+  }
+
+  /// True when the body centred at p touches or overlaps the obstacle (solid) at `pose`.
+  bool collides(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
+                const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d local = pose.inverse() * p;
+    if (solid.localBox().exteriorDistance(local) > bounding_radius_m) return false;
+    if (solid.contains(local)) return true;
+    fcl::CollisionRequestd request;  // one contact is enough
+    fcl::CollisionResultd result;
+    fcl::collide(shape.get(), fcl::Transform3d(Eigen::Translation3d(p)), &solid.fcl(), pose,
+                 request, result);
+    return result.isCollision();
+  }
+
+  /// Signed distance body <-> obstacle; the body's own distance for a sphere, and for a box
+  /// when apart. A penetrating box reports centre depth minus bounding radius (a lower bound).
+  ClearanceResult clearance(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
+                            const Eigen::Vector3d& p) const {
+    const SurfacePoint centre = solid.nearestSurfacePoint(pose.inverse() * p, probe);
+    ClearanceResult out;
+    out.found = true;
+    out.nearest_obstacle_point = pose * centre.point;
+    out.distance_m = centre.signed_distance_m - bounding_radius_m;
+    if (!is_sphere && centre.signed_distance_m > 0.0) {
+      fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+      fcl::DistanceResultd result;
+      const double d = fcl::distance(shape.get(), fcl::Transform3d(Eigen::Translation3d(p)),
+                                     &solid.fcl(), pose, request, result);
+      if (d > 0.0) {
+        out.distance_m = d;
+        out.nearest_obstacle_point = result.nearest_points[1];
+      }
+    }
+    // Away from the obstacle: from its surface towards the centre, or out of it when inside.
+    const Eigen::Vector3d away = centre.signed_distance_m >= 0.0
+                                     ? Eigen::Vector3d(p - out.nearest_obstacle_point)
+                                     : Eigen::Vector3d(out.nearest_obstacle_point - p);
+    if (away.norm() > 1e-12) out.direction = away.normalized();
+    return out;
+  }
+
+  bool is_sphere;
+  double bounding_radius_m;
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
+  fcl::Sphered probe{kProbeRadius_m};
+};
+
+namespace {
+
+/// Calls visit(solid, pose) for every obstacle the scope sees at time_s, in a fixed order:
+/// merged static meshes, static primitives, moving obstacles. Stops when visit returns true.
+template <typename Visit>
+bool anyObstacle(const World::Impl& world, const QueryScope& scope, double time_s, Visit visit) {
+  if (world.static_meshes && visit(*world.static_meshes, Eigen::Isometry3d::Identity())) {
+    return true;
+  }
+  for (const PlacedSolid& s : world.static_primitives) {
+    if (visit(s.geometry, s.pose)) return true;
+  }
+  if (!scope.include_moving) return false;
+  for (const MovingSolid& m : world.moving) {
+    if (visit(m.geometry, m.poseAt(time_s))) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const World> world, RobotBody body)
+    : world_(std::move(world)), body_(std::move(body)) {
+  if (!world_) throw std::invalid_argument("CollisionChecker: no world");
+  const bool box_ok = !body_.box_half_extents_m ||
+                      (body_.box_half_extents_m->array() > 0.0).all();
+  if (!(body_.radius_m > 0.0) || !box_ok) {
+    throw std::invalid_argument("CollisionChecker: robot body dimensions must be > 0");
+  }
+  model_ = std::make_shared<const BodyModel>(body_);
+}
+
+bool CollisionChecker::collides(const Eigen::Vector3d& p, const QueryScope& scope,
+                                double time_s) const {
+  return anyObstacle(world_->impl(), scope, time_s,
+                     [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+                       return model_->collides(solid, pose, p);
+                     });
+}
+
+bool CollisionChecker::pointFree(const Eigen::Vector3d& p, const QueryScope& scope) const {
+  point_checks_.fetch_add(1, std::memory_order_relaxed);
+  return world_->bounds().contains(p) && !collides(p, scope, scope.time_s);
+}
+
+ClearanceResult CollisionChecker::clearance(const Eigen::Vector3d& p,
+                                            const QueryScope& scope) const {
+  distance_queries_.fetch_add(1, std::memory_order_relaxed);
+  ClearanceResult best;
+  best.distance_m = scope.max_range_m;
+  anyObstacle(world_->impl(), scope, scope.time_s,
+              [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+                // An obstacle whose box is farther than the best so far cannot be nearer.
+                const double box_gap_m = solid.localBox().exteriorDistance(pose.inverse() * p) -
+                                         model_->bounding_radius_m;
+                if (box_gap_m > best.distance_m) return false;
+                const ClearanceResult c = model_->clearance(solid, pose, p);
+                if (c.distance_m <= best.distance_m) best = c;
+                return false;
+              });
+  return best;
+}
+
+double CollisionChecker::segmentResolution() const { return 0.5 * body_.boundingRadius(); }
+
+std::optional<PathViolation> CollisionChecker::firstViolation(
+    const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time_a_s, double time_b_s,
+    const QueryScope& scope, std::size_t segment) const {
+  const int steps = static_cast<int>(std::ceil((b - a).norm() / segmentResolution()));
+  for (int i = 0; i <= steps; ++i) {
+    const double f = steps == 0 ? 0.0 : static_cast<double>(i) / steps;
+    const Eigen::Vector3d p = a + f * (b - a);
+    if (!world_->bounds().contains(p)) {
+      return PathViolation{segment, p, PathViolation::Reason::kOutOfBounds};
+    }
+    if (collides(p, scope, time_a_s + f * (time_b_s - time_a_s))) {
+      return PathViolation{segment, p, PathViolation::Reason::kCollision};
+    }
+  }
+  return std::nullopt;
+}
+
+bool CollisionChecker::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                   const QueryScope& scope) const {
+  segment_checks_.fetch_add(1, std::memory_order_relaxed);
+  return !firstViolation(a, b, scope.time_s, scope.time_s, scope, 0);
+}
+
+std::optional<PathViolation> CollisionChecker::validatePath(
+    const std::vector<Eigen::Vector3d>& path, const QueryScope& scope) const {
+  return validateTrajectory(path, std::vector<double>(path.size(), scope.time_s), scope);
+}
+
+std::optional<PathViolation> CollisionChecker::validateTrajectory(
+    const std::vector<Eigen::Vector3d>& points, const std::vector<double>& times_s,
+    const QueryScope& scope) const {
+  if (points.size() != times_s.size()) {
+    throw std::invalid_argument("validateTrajectory: " + std::to_string(points.size()) +
+                                " points but " + std::to_string(times_s.size()) + " times");
+  }
+  if (points.size() == 1) {
+    point_checks_.fetch_add(1, std::memory_order_relaxed);
+    return firstViolation(points[0], points[0], times_s[0], times_s[0], scope, 0);
+  }
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    segment_checks_.fetch_add(1, std::memory_order_relaxed);
+    if (auto violation =
+            firstViolation(points[i], points[i + 1], times_s[i], times_s[i + 1], scope, i)) {
+      return violation;
+    }
+  }
+  return std::nullopt;
+}
+
+QueryCounts CollisionChecker::counts() const {
+  return {point_checks_.load(), distance_queries_.load(), segment_checks_.load()};
+}
+
+void CollisionChecker::resetCounts() const {
+  point_checks_ = 0;
+  distance_queries_ = 0;
+  segment_checks_ = 0;
+}
+
+}  // namespace limbic

@@ -64,6 +64,7 @@ class CollisionChecker {
   CollisionChecker(std::shared_ptr<const World> world, RobotBody body);
 
   const World& world() const { return *world_; }
+  const std::shared_ptr<const World>& sharedWorld() const { return world_; }
   const RobotBody& body() const { return body_; }
 
   bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
@@ -76,13 +77,31 @@ class CollisionChecker {
   /// Every waypoint and segment of the path; nullopt when the whole path is free.
   std::optional<PathViolation> validatePath(const std::vector<Eigen::Vector3d>& path,
                                             const QueryScope& scope = {}) const;
+  /// A flown trajectory: point i is checked against the moving obstacles at times_s[i], and the
+  /// segment i -> i + 1 at times interpolated linearly between its ends (scope.time_s is
+  /// ignored). nullopt when free. Throws std::invalid_argument if the sizes differ.
+  std::optional<PathViolation> validateTrajectory(const std::vector<Eigen::Vector3d>& points,
+                                                  const std::vector<double>& times_s,
+                                                  const QueryScope& scope = {}) const;
 
   QueryCounts counts() const;
   void resetCounts() const;
 
  private:
+  /// FCL shapes of the body; defined in collision_checker.cpp so FCL stays out of this header.
+  struct BodyModel;
+
+  /// Collision of the body centred at p, without counting (the public queries count).
+  bool collides(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
+  /// First sample of a -> b (both ends included) that leaves free space; time runs linearly
+  /// from time_a_s to time_b_s along the segment.
+  std::optional<PathViolation> firstViolation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                              double time_a_s, double time_b_s,
+                                              const QueryScope& scope, std::size_t segment) const;
+
   std::shared_ptr<const World> world_;
   RobotBody body_;
+  std::shared_ptr<const BodyModel> model_;
   mutable std::atomic<std::uint64_t> point_checks_{0};
   mutable std::atomic<std::uint64_t> distance_queries_{0};
   mutable std::atomic<std::uint64_t> segment_checks_{0};

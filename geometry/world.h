@@ -67,12 +67,19 @@ class World {
   const Query& query(const std::string& name) const;
   /// Robot radius used when a query does not give its own (file key `robot_radius`).
   double defaultRobotRadius() const;
+  /// False for worlds built to have no path for their queries (file key `solvable`, default
+  /// true), so that planners can be tested on infeasibility.
+  bool solvable() const;
 
   const std::vector<ObstacleInfo>& staticObstacles() const;
   const std::vector<ObstacleInfo>& movingObstacles() const;
   std::size_t triangleCount() const;
   /// Pose of moving obstacle `index` at time t_s (seconds since the world's t = 0).
+  /// Throws std::out_of_range for an index >= movingObstacles().size().
   Eigen::Isometry3d movingObstaclePose(std::size_t index, double t_s) const;
+  /// Every obstacle triangle in the world frame at time t_s, three corners per triangle
+  /// (primitives tessellated), for plots and exports.
+  std::vector<Eigen::Vector3d> obstacleTriangles(double t_s = 0.0) const;
 
   struct Impl;
   const Impl& impl() const { return *impl_; }

@@ -1,0 +1,42 @@
+#include "geometry/mesh_loader.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <filesystem>
+
+namespace limbic {
+
+TriangleMesh loadMeshFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw MeshLoadError("no such file '" + path + "'");
+  Assimp::Importer importer;
+  // Meshes are geometry only: drop points and lines so that only triangles remain.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    throw MeshLoadError("cannot read mesh '" + path + "': " + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& part = *scene->mMeshes[m];
+    const int offset = static_cast<int>(mesh.vertices.size());
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const aiVector3D& p = part.mVertices[v];
+      mesh.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < part.mNumFaces; ++f) {
+      const aiFace& face = part.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      mesh.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
+                                  offset + static_cast<int>(face.mIndices[1]),
+                                  offset + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  if (mesh.empty()) throw MeshLoadError("mesh '" + path + "' has no triangles");
+  return mesh;
+}
+
+}  // namespace limbic

@@ -1,0 +1,171 @@
+#include "geometry/solid_geometry.h"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace limbic {
+namespace {
+
+double boxSignedDistance(const Eigen::Vector3d& half, const Eigen::Vector3d& p,
+                         Eigen::Vector3d& nearest) {
+  const Eigen::Vector3d excess = p.cwiseAbs() - half;
+  if ((excess.array() > 0.0).any()) {
+    nearest = p.cwiseMax(-half).cwiseMin(half);
+    return (p - nearest).norm();
+  }
+  // Inside: the nearest face is the one with the least negative excess.
+  int axis = 0;
+  excess.maxCoeff(&axis);
+  nearest = p;
+  nearest[axis] = std::copysign(half[axis], p[axis]);
+  return excess[axis];
+}
+
+double sphereSignedDistance(double radius, const Eigen::Vector3d& p, Eigen::Vector3d& nearest) {
+  const double r = p.norm();
+  nearest = r > 0.0 ? Eigen::Vector3d(radius * p / r) : Eigen::Vector3d(0, 0, radius);
+  return r - radius;
+}
+
+double cylinderSignedDistance(double radius, double height, const Eigen::Vector3d& p,
+                              Eigen::Vector3d& nearest) {
+  const double half = 0.5 * height;
+  const double rho = p.head<2>().norm();
+  const Eigen::Vector2d radial = rho > 0.0 ? Eigen::Vector2d(p.head<2>() / rho)
+                                           : Eigen::Vector2d::UnitX();
+  const double radial_excess = rho - radius;
+  const double axial_excess = std::abs(p.z()) - half;
+  if (radial_excess > 0.0 || axial_excess > 0.0) {
+    const Eigen::Vector2d xy = std::min(rho, radius) * radial;
+    nearest = Eigen::Vector3d(xy.x(), xy.y(), std::clamp(p.z(), -half, half));
+    return (p - nearest).norm();
+  }
+  nearest = p;
+  if (radial_excess > axial_excess) {
+    nearest.head<2>() = radius * radial;
+    return radial_excess;
+  }
+  nearest.z() = std::copysign(half, p.z());
+  return axial_excess;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> makeBvh(const TriangleMesh& mesh) {
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(mesh.vertices.size()));
+  bvh->addSubModel(mesh.vertices, triangles);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Primitive& primitive) {
+  switch (primitive.kind) {
+    case ShapeKind::kBox:
+      return std::make_shared<fcl::Boxd>(2.0 * primitive.half_extents_m);
+    case ShapeKind::kSphere:
+      return std::make_shared<fcl::Sphered>(primitive.radius_m);
+    case ShapeKind::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(primitive.radius_m, primitive.height_m);
+    case ShapeKind::kMesh:
+      break;
+  }
+  throw std::logic_error("makeShape: a mesh is not a primitive");
+}
+
+}  // namespace
+
+double Primitive::signedDistance(const Eigen::Vector3d& p, Eigen::Vector3d& nearest) const {
+  switch (kind) {
+    case ShapeKind::kBox:
+      return boxSignedDistance(half_extents_m, p, nearest);
+    case ShapeKind::kSphere:
+      return sphereSignedDistance(radius_m, p, nearest);
+    case ShapeKind::kCylinder:
+      return cylinderSignedDistance(radius_m, height_m, p, nearest);
+    case ShapeKind::kMesh:
+      break;
+  }
+  throw std::logic_error("Primitive::signedDistance: a mesh is not a primitive");
+}
+
+Eigen::AlignedBox3d Primitive::localBox() const {
+  Eigen::Vector3d half = half_extents_m;
+  if (kind == ShapeKind::kSphere) half.setConstant(radius_m);
+  if (kind == ShapeKind::kCylinder) half = Eigen::Vector3d(radius_m, radius_m, 0.5 * height_m);
+  return Eigen::AlignedBox3d(-half, half);
+}
+
+TriangleMesh Primitive::tessellate() const {
+  switch (kind) {
+    case ShapeKind::kBox:
+      return boxMesh(half_extents_m);
+    case ShapeKind::kSphere:
+      return sphereMesh(radius_m);
+    case ShapeKind::kCylinder:
+      return cylinderMesh(radius_m, height_m);
+    case ShapeKind::kMesh:
+      break;
+  }
+  throw std::logic_error("Primitive::tessellate: a mesh is not a primitive");
+}
+
+SolidGeometry SolidGeometry::fromMesh(TriangleMesh mesh) {
+  SolidGeometry solid;
+  solid.fcl_ = makeBvh(mesh);
+  solid.closed_parts_ = closedSolids(mesh);
+  solid.local_box_ = mesh.boundingBox();
+  solid.triangles_ = std::move(mesh);
+  return solid;
+}
+
+SolidGeometry SolidGeometry::fromPrimitive(const Primitive& primitive) {
+  SolidGeometry solid;
+  solid.fcl_ = makeShape(primitive);
+  solid.primitive_ = primitive;
+  solid.local_box_ = primitive.localBox();
+  solid.triangles_ = primitive.tessellate();
+  return solid;
+}
+
+bool SolidGeometry::contains(const Eigen::Vector3d& p) const {
+  if (!local_box_.contains(p)) return false;
+  Eigen::Vector3d unused;
+  if (primitive_) return primitive_->signedDistance(p, unused) < 0.0;
+  return std::any_of(closed_parts_.begin(), closed_parts_.end(),
+                     [&p](const ClosedSolid& part) { return part.contains(p); });
+}
+
+SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
+                                                const fcl::CollisionGeometryd& probe) const {
+  SurfacePoint surface;
+  if (primitive_) {
+    surface.signed_distance_m = primitive_->signedDistance(p, surface.point);
+    return surface;
+  }
+  const auto& probe_sphere = static_cast<const fcl::Sphered&>(probe);
+  fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+  fcl::DistanceResultd result;
+  const double d = fcl::distance(&probe, fcl::Transform3d(Eigen::Translation3d(p)), fcl_.get(),
+                                 fcl::Transform3d::Identity(), request, result);
+  if (d <= 0.0) {
+    // The probe touches a triangle: p is on the surface (to within the probe radius).
+    surface.point = p;
+    return surface;
+  }
+  const double distance_m = d + probe_sphere.radius;
+  surface.point = result.nearest_points[1];
+  surface.signed_distance_m = contains(p) ? -distance_m : distance_m;
+  return surface;
+}
+
+}  // namespace limbic

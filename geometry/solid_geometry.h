@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// Internal to geometry/: one obstacle's geometry in its own frame, as FCL sees it and as the
+/// solid-interior and signed-distance queries see it. Includes FCL; never include it outside
+/// geometry/*.cpp.
+
+#include <fcl/geometry/collision_geometry.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "geometry/triangle_mesh.h"
+#include "geometry/world.h"
+
+namespace limbic {
+
+/// Box, sphere or cylinder in FCL's conventions: centred on the origin, cylinder along z.
+struct Primitive {
+  ShapeKind kind = ShapeKind::kBox;
+  Eigen::Vector3d half_extents_m = Eigen::Vector3d::Zero();  ///< box only
+  double radius_m = 0.0;                                      ///< sphere and cylinder
+  double height_m = 0.0;                                      ///< cylinder only
+
+  /// Signed distance from p to the surface (negative inside) and the nearest surface point.
+  double signedDistance(const Eigen::Vector3d& p, Eigen::Vector3d& nearest) const;
+  /// Tight box of the shape in its own frame.
+  Eigen::AlignedBox3d localBox() const;
+  TriangleMesh tessellate() const;
+};
+
+/// Nearest surface point of an obstacle to a query point, with the sign of the distance.
+struct SurfacePoint {
+  double signed_distance_m = 0.0;  ///< negative when the query point is inside the solid
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+/// Geometry of one obstacle (or of all static meshes merged) in its own frame.
+/// Invariant: `fcl` is an fcl::BVHModel<fcl::OBBRSSd> for meshes and the matching fcl shape
+/// for primitives; `primitive` is set exactly for primitives; `triangles` is never empty.
+class SolidGeometry {
+ public:
+  /// Mesh already in its own frame (pose and scale applied by the caller).
+  static SolidGeometry fromMesh(TriangleMesh mesh);
+  static SolidGeometry fromPrimitive(const Primitive& primitive);
+
+  const fcl::CollisionGeometryd& fcl() const { return *fcl_; }
+  const TriangleMesh& triangles() const { return triangles_; }
+  const Eigen::AlignedBox3d& localBox() const { return local_box_; }
+  bool isPrimitive() const { return primitive_.has_value(); }
+
+  /// True when p (own frame) is in the interior of the solid: of a primitive, or of a closed
+  /// part of a mesh. Open mesh parts have no interior.
+  bool contains(const Eigen::Vector3d& p) const;
+  /// Signed distance of p (own frame) to the surface; `probe` is a tiny fcl sphere used for
+  /// point-to-mesh distance.
+  SurfacePoint nearestSurfacePoint(const Eigen::Vector3d& p,
+                                   const fcl::CollisionGeometryd& probe) const;
+
+ private:
+  SolidGeometry() = default;
+  std::shared_ptr<fcl::CollisionGeometryd> fcl_;
+  std::optional<Primitive> primitive_;
+  std::vector<ClosedSolid> closed_parts_;
+  TriangleMesh triangles_;
+  Eigen::AlignedBox3d local_box_;
+};
+
+}  // namespace limbic

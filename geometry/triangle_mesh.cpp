@@ -1,0 +1,199 @@
+#include "geometry/triangle_mesh.h"
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <utility>
+
+namespace limbic {
+
+void TriangleMesh::append(const TriangleMesh& other) {
+  const int offset = static_cast<int>(vertices.size());
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const Eigen::Vector3i& t : other.triangles) triangles.push_back(t.array() + offset);
+}
+
+TriangleMesh TriangleMesh::transformed(const Eigen::Affine3d& transform) const {
+  TriangleMesh out{{}, triangles};
+  out.vertices.reserve(vertices.size());
+  for (const Eigen::Vector3d& v : vertices) out.vertices.push_back(transform * v);
+  return out;
+}
+
+Eigen::AlignedBox3d TriangleMesh::boundingBox() const {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : vertices) box.extend(v);
+  return box;
+}
+
+TriangleMesh boxMesh(const Eigen::Vector3d& half_extents_m) {
+  TriangleMesh mesh;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign((i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0);
+    mesh.vertices.push_back(sign.cwiseProduct(half_extents_m));
+  }
+  // Outward-facing (counter-clockwise seen from outside) pairs of triangles per face.
+  mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return mesh;
+}
+
+TriangleMesh sphereMesh(double radius_m, int slices, int stacks) {
+  TriangleMesh mesh;
+  mesh.vertices.push_back(Eigen::Vector3d(0, 0, radius_m));
+  for (int i = 1; i < stacks; ++i) {
+    const double polar = M_PI * i / stacks;
+    for (int j = 0; j < slices; ++j) {
+      const double azimuth = 2.0 * M_PI * j / slices;
+      mesh.vertices.push_back(radius_m * Eigen::Vector3d(std::sin(polar) * std::cos(azimuth),
+                                                         std::sin(polar) * std::sin(azimuth),
+                                                         std::cos(polar)));
+    }
+  }
+  mesh.vertices.push_back(Eigen::Vector3d(0, 0, -radius_m));
+  const int bottom = static_cast<int>(mesh.vertices.size()) - 1;
+  const auto ring = [slices](int stack, int j) { return 1 + (stack - 1) * slices + j % slices; };
+  for (int j = 0; j < slices; ++j) {
+    mesh.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    mesh.triangles.push_back({bottom, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
+    for (int i = 1; i + 1 < stacks; ++i) {
+      mesh.triangles.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)});
+      mesh.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i, j + 1)});
+    }
+  }
+  return mesh;
+}
+
+TriangleMesh cylinderMesh(double radius_m, double height_m, int sides) {
+  TriangleMesh mesh;
+  const double half = 0.5 * height_m;
+  mesh.vertices.push_back(Eigen::Vector3d(0, 0, -half));
+  mesh.vertices.push_back(Eigen::Vector3d(0, 0, half));
+  for (int j = 0; j < sides; ++j) {
+    const double azimuth = 2.0 * M_PI * j / sides;
+    const Eigen::Vector2d rim = radius_m * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+    mesh.vertices.push_back(Eigen::Vector3d(rim.x(), rim.y(), -half));
+    mesh.vertices.push_back(Eigen::Vector3d(rim.x(), rim.y(), half));
+  }
+  const auto low = [sides](int j) { return 2 + 2 * (j % sides); };
+  const auto high = [sides](int j) { return 3 + 2 * (j % sides); };
+  for (int j = 0; j < sides; ++j) {
+    mesh.triangles.push_back({0, low(j + 1), low(j)});
+    mesh.triangles.push_back({1, high(j), high(j + 1)});
+    mesh.triangles.push_back({low(j), low(j + 1), high(j + 1)});
+    mesh.triangles.push_back({low(j), high(j + 1), high(j)});
+  }
+  return mesh;
+}
+
+namespace {
+
+/// Union-find over vertex ids, for edge-connected components.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+/// Vertex ids after welding equal positions, so that closedness does not depend on whether
+/// the file format (STL) or the loader shares vertices between faces.
+std::vector<int> weldedVertexIds(const std::vector<Eigen::Vector3d>& vertices) {
+  std::map<std::array<double, 3>, int> id_of_position;
+  std::vector<int> ids;
+  ids.reserve(vertices.size());
+  for (const Eigen::Vector3d& v : vertices) {
+    const auto inserted = id_of_position.emplace(std::array<double, 3>{v.x(), v.y(), v.z()},
+                                                 static_cast<int>(id_of_position.size()));
+    ids.push_back(inserted.first->second);
+  }
+  return ids;
+}
+
+bool everyEdgeSharedTwice(const std::vector<std::array<int, 3>>& triangles) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [edge, count] : uses) {
+    if (count != 2) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
+  const std::vector<int> ids = weldedVertexIds(mesh.vertices);
+  DisjointSets sets(mesh.vertices.size());
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    sets.unite(ids[t[0]], ids[t[1]]);
+    sets.unite(ids[t[1]], ids[t[2]]);
+  }
+  std::map<int, std::vector<std::size_t>> triangles_of_component;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    triangles_of_component[sets.find(ids[mesh.triangles[i][0]])].push_back(i);
+  }
+
+  std::vector<ClosedSolid> solids;
+  for (const auto& [root, members] : triangles_of_component) {
+    std::vector<std::array<int, 3>> welded;
+    std::vector<std::array<Eigen::Vector3d, 3>> corners;
+    Eigen::AlignedBox3d box;
+    for (std::size_t i : members) {
+      const Eigen::Vector3i& t = mesh.triangles[i];
+      welded.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
+      corners.push_back({mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]});
+      for (int k = 0; k < 3; ++k) box.extend(mesh.vertices[t[k]]);
+    }
+    if (everyEdgeSharedTwice(welded)) solids.emplace_back(std::move(corners), box);
+  }
+  return solids;
+}
+
+ClosedSolid::ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles,
+                         Eigen::AlignedBox3d box)
+    : triangles_(std::move(triangles)), box_(box) {}
+
+bool ClosedSolid::contains(const Eigen::Vector3d& p) const {
+  if (!box_.contains(p)) return false;
+  // Skew directions: no world axis, no generator grid line, pairwise far apart.
+  static const std::array<Eigen::Vector3d, 3> kDirections = {
+      Eigen::Vector3d(0.5773, 0.3891, 0.7176).normalized(),
+      Eigen::Vector3d(-0.6827, 0.5219, -0.5114).normalized(),
+      Eigen::Vector3d(0.2311, -0.8723, 0.4309).normalized()};
+  int odd_votes = 0;
+  for (const Eigen::Vector3d& d : kDirections) odd_votes += crossings(p, d) % 2;
+  return odd_votes >= 2;
+}
+
+int ClosedSolid::crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+  // Moller-Trumbore ray/triangle intersection, counting hits in front of the origin.
+  constexpr double kParallel = 1e-12;
+  int hits = 0;
+  for (const auto& [a, b, c] : triangles_) {
+    const Eigen::Vector3d e1 = b - a, e2 = c - a;
+    const Eigen::Vector3d h = direction.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < kParallel) continue;
+    const Eigen::Vector3d s = origin - a;
+    const double u = s.dot(h) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = direction.dot(q) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    if (e2.dot(q) / det > 0.0) ++hits;
+  }
+  return hits;
+}
+
+}  // namespace limbic

@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// Plain triangle soups and the solids they bound. No FCL or assimp here: this is what the
+/// loader produces, what FCL BVHs are built from, and what plots export.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace limbic {
+
+/// Indexed triangle mesh. Invariant: every index in `triangles` is < vertices.size().
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+
+  bool empty() const { return triangles.empty(); }
+  /// Appends `other`, re-indexing its triangles.
+  void append(const TriangleMesh& other);
+  /// Every vertex mapped through `transform`.
+  TriangleMesh transformed(const Eigen::Affine3d& transform) const;
+  Eigen::AlignedBox3d boundingBox() const;
+};
+
+/// Closed box of the given half extents, centred on the origin (12 triangles).
+TriangleMesh boxMesh(const Eigen::Vector3d& half_extents_m);
+/// Polyhedron inscribed in the sphere (latitude/longitude tessellation), for plots.
+TriangleMesh sphereMesh(double radius_m, int slices = 16, int stacks = 8);
+/// Closed cylinder along z, centred on the origin (FCL's convention), `sides` facets.
+TriangleMesh cylinderMesh(double radius_m, double height_m, int sides = 16);
+
+/// One connected, closed (watertight) part of a mesh: it bounds a solid region.
+/// Invariant: every edge of `triangles` is shared by exactly two of its triangles.
+class ClosedSolid {
+ public:
+  ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles, Eigen::AlignedBox3d box);
+  const Eigen::AlignedBox3d& boundingBox() const { return box_; }
+  /// True when p lies inside the solid: ray parity, voted over three skew ray directions so
+  /// that a ray grazing an edge or vertex cannot flip the answer.
+  bool contains(const Eigen::Vector3d& p) const;
+
+ private:
+  int crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles_;
+  Eigen::AlignedBox3d box_;
+};
+
+/// Splits `mesh` into edge-connected components and keeps those that are closed. Open parts
+/// (a single wall plane, a terrain sheet) bound no volume and are only surfaces.
+std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh);
+
+}  // namespace limbic
