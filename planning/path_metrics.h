@@ -11,7 +11,17 @@ namespace limbic {
 double pathLength(const Path& path);
 /// Sum of turning angles between consecutive segments, radians.
 double pathSmoothness(const Path& path);
-/// Minimum clearance of the robot body over the path, sampled at the checker's resolution.
+/// Minimum clearance of the robot body over the path, sampled at the checker's resolution;
+/// +infinity when no obstacle is in range (an empty world) or the path is empty.
 double pathMinClearance(const CollisionChecker& checker, const Path& path);
+
+/// The metrics every planner report carries (summary.json, compare, regress).
+struct PathMetrics {
+  std::size_t waypoints = 0;
+  double length_m = 0.0;
+  double min_clearance_m = 0.0;
+  double smoothness_rad = 0.0;
+};
+PathMetrics measurePath(const CollisionChecker& checker, const Path& path);
 
 }  // namespace limbic

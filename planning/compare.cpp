@@ -1,0 +1,424 @@
+#include "planning/compare.h"
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "planning/benchmark_log.h"
+#include "planning/ompl_planner.h"
+
+namespace limbic {
+namespace {
+
+void checkConfig(const CompareConfig& config) {
+  if (config.world_files.empty()) throw std::invalid_argument("compare: no world given");
+  if (config.planners.empty()) throw std::invalid_argument("--planners: no planner given");
+  if (config.runs < 1) {
+    throw std::invalid_argument("--runs must be at least 1, got " + std::to_string(config.runs));
+  }
+  if (config.jobs < 1) {
+    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(config.jobs));
+  }
+  if (!(config.time_limit_s > 0.0) || !std::isfinite(config.time_limit_s)) {
+    throw std::invalid_argument("--time-limit must be positive and finite, got " +
+                                std::to_string(config.time_limit_s));
+  }
+  const std::set<std::string> unique(config.planners.begin(), config.planners.end());
+  if (unique.size() != config.planners.size()) {
+    throw std::invalid_argument("--planners lists a planner twice");
+  }
+  for (const auto& entry : config.planner_params) {
+    if (!unique.count(entry.first)) {
+      throw std::invalid_argument("--param given for planner '" + entry.first +
+                                  "', which is not in --planners");
+    }
+  }
+}
+
+/// The parameters a planner runs with in this study; making it once checks name and values.
+PlannerParams resolveParams(const CompareConfig& config, const std::string& planner) {
+  const auto given = config.planner_params.find(planner);
+  PlannerParams params = given == config.planner_params.end() ? PlannerParams{} : given->second;
+  const PlannerParams declared = makePlanner(planner, params)->params();
+  if (config.simplify && declared.count(kSimplifyParam)) {
+    params[kSimplifyParam] = "1";
+    makePlanner(planner, params);
+  }
+  return params;
+}
+
+double robotRadius(const World& world, const Query& query) {
+  return query.robot_radius_m.value_or(world.defaultRobotRadius());
+}
+
+std::string sanitize(std::string name) {
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+  }
+  return name;
+}
+
+std::ofstream openForWriting(const std::string& file) {
+  std::ofstream out(file);
+  if (!out) throw std::invalid_argument("cannot write " + file);
+  out.precision(10);
+  return out;
+}
+
+CaseSummary summarize(std::size_t case_index, const std::vector<CompareRun>& runs,
+                      std::size_t first, int count) {
+  CaseSummary summary;
+  summary.case_index = case_index;
+  summary.runs = count;
+  std::vector<double> time_s, checks, length_m, clearance_m, smoothness_rad;
+  for (int r = 0; r < count; ++r) {
+    const CompareRun& run = runs[first + static_cast<std::size_t>(r)];
+    time_s.push_back(run.result.stats.planning_time_s);
+    checks.push_back(static_cast<double>(run.result.stats.collision_checks));
+    if (!run.result.success()) continue;
+    ++summary.successes;
+    length_m.push_back(run.metrics.length_m);
+    clearance_m.push_back(run.metrics.min_clearance_m);
+    smoothness_rad.push_back(run.metrics.smoothness_rad);
+  }
+  summary.success_rate = static_cast<double>(summary.successes) / count;
+  summary.planning_time_s = quartiles(time_s);
+  summary.collision_checks = quartiles(checks);
+  summary.length_m = quartiles(length_m);
+  summary.min_clearance_m = quartiles(clearance_m);
+  summary.smoothness_rad = quartiles(smoothness_rad);
+  return summary;
+}
+
+/// The metrics of compare.csv/json, in column order.
+const std::vector<std::pair<std::string, Quartiles CaseSummary::*>>& summaryMetrics() {
+  static const std::vector<std::pair<std::string, Quartiles CaseSummary::*>> metrics = {
+      {"planning_time_s", &CaseSummary::planning_time_s},
+      {"path_length_m", &CaseSummary::length_m},
+      {"min_clearance_m", &CaseSummary::min_clearance_m},
+      {"smoothness_rad", &CaseSummary::smoothness_rad},
+      {"collision_checks", &CaseSummary::collision_checks},
+  };
+  return metrics;
+}
+
+std::string formatDouble(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+BenchmarkLogRun toLogRun(const CompareRun& run) {
+  const PlanResult& result = run.result;
+  BenchmarkLogRun values = {
+      {"time REAL", formatDouble(result.stats.planning_time_s)},
+      {"solved BOOLEAN", result.success() ? "1" : "0"},
+      {"status ENUM", std::to_string(omplStatusCode(result.status))},
+      {"approximate solution BOOLEAN",
+       result.status == PlannerStatus::kApproximateSolution ? "1" : "0"},
+      {"collision checks INTEGER", std::to_string(result.stats.collision_checks)},
+      {"iterations INTEGER", std::to_string(result.stats.iterations)},
+      {"seed INTEGER", std::to_string(run.seed)},
+  };
+  if (!result.path.empty()) {
+    values["solution length REAL"] = formatDouble(run.metrics.length_m);
+    values["solution clearance REAL"] = formatDouble(run.metrics.min_clearance_m);
+    values["solution turning angle REAL"] = formatDouble(run.metrics.smoothness_rad);
+    values["solution waypoints INTEGER"] = std::to_string(run.metrics.waypoints);
+  }
+  return values;
+}
+
+std::string setupInfo(const CompareCase& c) {
+  const CollisionChecker& checker = *c.problem.checker;
+  const Bounds& bounds = checker.world().bounds();
+  std::ostringstream out;
+  out << "world " << c.world << " (" << checker.world().sourcePath() << ")\n"
+      << "query " << c.query << ": start " << c.problem.start.transpose() << ", goal "
+      << c.problem.goal.transpose() << ", goal tolerance " << c.problem.goal_tolerance_m
+      << " m\n"
+      << "robot sphere radius " << checker.body().radius_m << " m\n"
+      << "bounds " << bounds.min.transpose() << " .. " << bounds.max.transpose() << '\n';
+  return out.str();
+}
+
+}  // namespace
+
+Quartiles quartiles(std::vector<double> samples) {
+  Quartiles q;
+  q.samples = samples.size();
+  if (samples.empty()) {
+    q.q1 = q.median = q.q3 = std::numeric_limits<double>::quiet_NaN();
+    return q;
+  }
+  std::sort(samples.begin(), samples.end());
+  const auto at = [&samples](double fraction) {
+    const double index = fraction * static_cast<double>(samples.size() - 1);
+    const auto low = static_cast<std::size_t>(std::floor(index));
+    const std::size_t high = std::min(low + 1, samples.size() - 1);
+    const double a = samples[low], b = samples[high];
+    // Equal neighbours (both infinite clearances, say) need no interpolation.
+    return a == b ? a : a + (index - static_cast<double>(low)) * (b - a);
+  };
+  q.q1 = at(0.25);
+  q.median = at(0.5);
+  q.q3 = at(0.75);
+  return q;
+}
+
+CompareStudy::CompareStudy(CompareConfig config) : config_(std::move(config)) {
+  checkConfig(config_);
+  std::vector<PlannerParams> params;
+  for (const std::string& planner : config_.planners) {
+    params.push_back(resolveParams(config_, planner));
+  }
+  for (const std::string& file : config_.world_files) {
+    std::shared_ptr<const World> world = World::load(file);
+    if (world->queries().empty()) {
+      throw std::invalid_argument("world " + file + " has no queries");
+    }
+    // One checker per robot size, shared by every planner and every thread.
+    std::map<double, std::shared_ptr<const CollisionChecker>> checkers;
+    for (const Query& query : world->queries()) {
+      const double radius_m = robotRadius(*world, query);
+      auto& checker = checkers[radius_m];
+      if (!checker) {
+        checker = std::make_shared<CollisionChecker>(world, RobotBody::sphere(radius_m));
+      }
+      for (std::size_t p = 0; p < config_.planners.size(); ++p) {
+        CompareCase c;
+        c.world = world->name();
+        c.query = query.name;
+        c.planner = config_.planners[p];
+        c.params = params[p];
+        c.problem.checker = checker;
+        c.problem.start = query.start;
+        c.problem.goal = query.goal;
+        c.problem.goal_tolerance_m = config_.goal_tolerance_m;
+        c.problem.time_limit_s = config_.time_limit_s;
+        cases_.push_back(std::move(c));
+      }
+    }
+    worlds_.push_back(std::move(world));
+  }
+}
+
+CompareResults CompareStudy::run(const CompareProgress& progress) const {
+  CompareResults results;
+  results.config = config_;
+  results.worlds = worlds_;
+  results.cases = cases_;
+  results.started = std::time(nullptr);
+  const auto started = std::chrono::steady_clock::now();
+
+  const std::size_t total = totalRuns();
+  const auto runs_per_case = static_cast<std::size_t>(config_.runs);
+  results.runs.resize(total);
+  std::atomic<std::size_t> next_task{0};
+  std::size_t finished = 0;
+  std::mutex mutex;  // guards finished, failure and the progress callback
+  std::exception_ptr failure;
+
+  const auto worker = [&] {
+    for (std::size_t task = next_task++; task < total; task = next_task++) {
+      try {
+        CompareRun& run = results.runs[task];
+        run.case_index = task / runs_per_case;
+        run.run = static_cast<int>(task % runs_per_case);
+        run.seed = config_.seed + static_cast<std::uint64_t>(run.run);
+        const CompareCase& c = cases_[run.case_index];
+        PlanningProblem problem = c.problem;
+        problem.seed = run.seed;
+        run.result = makePlanner(c.planner, c.params)->solve(problem);
+        run.metrics = measurePath(*problem.checker, run.result.path);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next_task = total;  // stop every worker
+        return;
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++finished;
+      if (progress) progress(finished, total);
+    }
+  };
+  const auto thread_count = std::min<std::size_t>(static_cast<std::size_t>(config_.jobs), total);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 1; i < thread_count; ++i) threads.emplace_back(worker);
+  worker();
+  for (std::thread& thread : threads) thread.join();
+  if (failure) std::rethrow_exception(failure);
+
+  for (std::size_t c = 0; c < cases_.size(); ++c) {
+    results.summaries.push_back(summarize(c, results.runs, c * runs_per_case, config_.runs));
+  }
+  results.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return results;
+}
+
+std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof(name) - 1) != 0) return "UNKNOWN";
+  return name;
+}
+
+std::string cpuDescription() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      std::string model = colon == std::string::npos ? line : line.substr(colon + 2);
+      return model + ", " + std::to_string(std::thread::hardware_concurrency()) +
+             " hardware threads";
+    }
+  }
+  return std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+void writeCompareCsv(const CompareResults& results, const std::string& file) {
+  std::ofstream out = openForWriting(file);
+  out << "world,query,planner,runs,successes,success_rate";
+  for (const auto& metric : summaryMetrics()) {
+    out << ',' << metric.first << "_q1," << metric.first << "_median," << metric.first << "_q3";
+  }
+  out << '\n';
+  for (const CaseSummary& summary : results.summaries) {
+    const CompareCase& c = results.cases[summary.case_index];
+    out << c.world << ',' << c.query << ',' << c.planner << ',' << summary.runs << ','
+        << summary.successes << ',' << summary.success_rate;
+    for (const auto& metric : summaryMetrics()) {
+      const Quartiles& q = summary.*(metric.second);
+      out << ',' << q.q1 << ',' << q.median << ',' << q.q3;
+    }
+    out << '\n';
+  }
+}
+
+void writeCompareJson(const CompareResults& results, const std::string& file) {
+  const CompareConfig& config = results.config;
+  nlohmann::json planner_params = nlohmann::json::object();
+  for (const auto& entry : config.planner_params) planner_params[entry.first] = entry.second;
+  nlohmann::json json = {
+      {"config",
+       {{"worlds", config.world_files},
+        {"planners", config.planners},
+        {"planner_params", planner_params},
+        {"runs", config.runs},
+        {"time_limit_s", config.time_limit_s},
+        {"goal_tolerance_m", config.goal_tolerance_m},
+        {"seed", config.seed},
+        {"jobs", config.jobs},
+        {"simplify", config.simplify}}},
+      {"machine", {{"host", hostName()}, {"cpu", cpuDescription()}}},
+      {"wall_time_s", results.wall_time_s},
+      {"cases", nlohmann::json::array()},
+  };
+  for (const CaseSummary& summary : results.summaries) {
+    const CompareCase& c = results.cases[summary.case_index];
+    // Non-finite numbers (no successful run, clearance in an empty world) become null.
+    nlohmann::json entry = {{"world", c.world},
+                            {"query", c.query},
+                            {"planner", c.planner},
+                            {"params", c.params},
+                            {"runs", summary.runs},
+                            {"successes", summary.successes},
+                            {"success_rate", summary.success_rate}};
+    for (const auto& metric : summaryMetrics()) {
+      const Quartiles& q = summary.*(metric.second);
+      entry[metric.first] = {
+          {"q1", q.q1}, {"median", q.median}, {"q3", q.q3}, {"samples", q.samples}};
+    }
+    json["cases"].push_back(std::move(entry));
+  }
+  openForWriting(file) << json.dump(2) << '\n';
+}
+
+void writeRunsCsv(const CompareResults& results, const std::string& file) {
+  std::ofstream out = openForWriting(file);
+  out << "world,query,planner,run,seed,status,success,planning_time_s,collision_checks,"
+         "iterations,waypoints,path_length_m,min_clearance_m,smoothness_rad\n";
+  for (const CompareRun& run : results.runs) {
+    const CompareCase& c = results.cases[run.case_index];
+    out << c.world << ',' << c.query << ',' << c.planner << ',' << run.run << ',' << run.seed
+        << ',' << toString(run.result.status) << ',' << run.result.success() << ','
+        << run.result.stats.planning_time_s << ',' << run.result.stats.collision_checks << ','
+        << run.result.stats.iterations << ',' << run.metrics.waypoints << ','
+        << run.metrics.length_m << ',' << run.metrics.min_clearance_m << ','
+        << run.metrics.smoothness_rad << '\n';
+  }
+}
+
+std::vector<std::string> writeCompareLogs(const CompareResults& results, const std::string& dir) {
+  // Cases are world-major then query, so each experiment is a contiguous block of cases.
+  std::vector<std::string> files;
+  const auto runs_per_case = static_cast<std::size_t>(results.config.runs);
+  const std::string host = hostName();
+  const std::string cpu = cpuDescription();
+  for (std::size_t first = 0; first < results.cases.size();) {
+    const CompareCase& head = results.cases[first];
+    BenchmarkLogExperiment experiment;
+    experiment.name = head.world + "." + head.query;
+    experiment.host = host;
+    experiment.cpu_info = cpu;
+    experiment.setup_info = setupInfo(head);
+    experiment.start_time = results.started;
+    experiment.seed = results.config.seed;
+    experiment.time_limit_s = results.config.time_limit_s;
+    experiment.memory_limit_mb = 0.0;  // limbic sets no memory limit
+    experiment.runs_per_planner = results.config.runs;
+    std::size_t last = first;
+    for (; last < results.cases.size() && results.cases[last].world == head.world &&
+           results.cases[last].query == head.query;
+         ++last) {
+      const CompareCase& c = results.cases[last];
+      BenchmarkLogPlanner planner{c.planner, makePlanner(c.planner, c.params)->params(), {}};
+      for (std::size_t r = 0; r < runs_per_case; ++r) {
+        const CompareRun& run = results.runs[last * runs_per_case + r];
+        planner.runs.push_back(toLogRun(run));
+        experiment.total_duration_s += run.result.stats.planning_time_s;
+      }
+      experiment.planners.push_back(std::move(planner));
+    }
+    const std::string file = dir + "/" + sanitize(head.world) + "_" + sanitize(head.query) + ".log";
+    std::ofstream out = openForWriting(file);
+    writeBenchmarkLog(out, experiment);
+    files.push_back(file);
+    first = last;
+  }
+  return files;
+}
+
+void writeComparePaths(const CompareResults& results, const std::string& file) {
+  std::ofstream out = openForWriting(file);
+  out << "world,query,planner,run,x,y,z\n";
+  const auto runs_per_case = static_cast<std::size_t>(results.config.runs);
+  for (std::size_t c = 0; c < results.cases.size(); ++c) {
+    const auto begin = results.runs.begin() + static_cast<std::ptrdiff_t>(c * runs_per_case);
+    const auto end = begin + static_cast<std::ptrdiff_t>(runs_per_case);
+    const auto found =
+        std::find_if(begin, end, [](const CompareRun& run) { return run.result.success(); });
+    if (found == end) continue;
+    const CompareCase& cc = results.cases[c];
+    for (const Eigen::Vector3d& p : found->result.path) {
+      out << cc.world << ',' << cc.query << ',' << cc.planner << ',' << found->run << ','
+          << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+    }
+  }
+}
+
+}  // namespace limbic

@@ -1,0 +1,124 @@
+#pragma once
+/// \file
+/// The comparison harness behind `limbic compare` and `limbic regress`: every planner solves
+/// every query of every world N times, runs spread over worker threads.
+///
+/// Determinism: run r of every case gets seed `config.seed + r`, a planner instance of its own
+/// and the world's shared, thread-safe checker; results are stored by run index, so everything
+/// but the times is the same whatever `jobs` is (for planners whose result is fixed by the
+/// seed, see OmplPlanner). `limbic plan --seed S+r` reproduces run r.
+
+#include <cstdint>
+#include <ctime>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/collision_checker.h"
+#include "planning/path_metrics.h"
+#include "planning/planner.h"
+
+namespace limbic {
+
+struct CompareConfig {
+  std::vector<std::string> world_files;
+  std::vector<std::string> planners;                 ///< registry names
+  std::map<std::string, PlannerParams> planner_params;  ///< overrides, by planner name
+  int runs = 10;
+  double time_limit_s = 1.0;
+  double goal_tolerance_m = 0.05;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  bool simplify = false;  ///< sets `simplify=1` on every planner that declares it
+};
+
+/// One world × query × planner combination.
+struct CompareCase {
+  std::string world;  ///< world name
+  std::string query;
+  std::string planner;
+  PlannerParams params;  ///< as given to makePlanner
+  PlanningProblem problem;  ///< seed is replaced per run
+};
+
+struct CompareRun {
+  std::size_t case_index = 0;
+  int run = 0;
+  std::uint64_t seed = 0;
+  PlanResult result;
+  PathMetrics metrics;  ///< of result.path (any status)
+};
+
+/// Median and inter-quartile range (linear interpolation between order statistics); NaN when
+/// there are no samples.
+struct Quartiles {
+  double q1 = 0.0;
+  double median = 0.0;
+  double q3 = 0.0;
+  std::size_t samples = 0;
+};
+Quartiles quartiles(std::vector<double> samples);
+
+/// Time and collision checks summarise every run; path metrics summarise successful runs.
+struct CaseSummary {
+  std::size_t case_index = 0;
+  int runs = 0;
+  int successes = 0;
+  double success_rate = 0.0;
+  Quartiles planning_time_s;
+  Quartiles collision_checks;
+  Quartiles length_m;
+  Quartiles min_clearance_m;
+  Quartiles smoothness_rad;
+};
+
+struct CompareResults {
+  CompareConfig config;
+  std::vector<std::shared_ptr<const World>> worlds;  ///< in config order
+  std::vector<CompareCase> cases;    ///< world-major, then query, then planner
+  std::vector<CompareRun> runs;      ///< case-major, then run index
+  std::vector<CaseSummary> summaries;  ///< one per case
+  std::time_t started = 0;
+  double wall_time_s = 0.0;
+};
+
+/// Called after each finished run with (finished, total); from worker threads, one at a time.
+using CompareProgress = std::function<void(std::size_t, std::size_t)>;
+
+/// A validated study. The constructor does every check that can fail on input before any
+/// planning: it loads the worlds, makes each planner once, and throws std::invalid_argument
+/// (one line naming the flag, file or planner) for an unknown planner or parameter, runs < 1,
+/// jobs < 1, a time limit that is not positive, or a world without queries.
+class CompareStudy {
+ public:
+  explicit CompareStudy(CompareConfig config);
+
+  std::size_t totalRuns() const { return cases_.size() * static_cast<std::size_t>(config_.runs); }
+  const std::vector<CompareCase>& cases() const { return cases_; }
+
+  CompareResults run(const CompareProgress& progress = {}) const;
+
+ private:
+  CompareConfig config_;
+  std::vector<std::shared_ptr<const World>> worlds_;
+  std::vector<CompareCase> cases_;
+};
+
+/// Host name and CPU model of this machine, for logs and reports.
+std::string hostName();
+std::string cpuDescription();
+
+/// compare.csv: one row per case with success rate and q1/median/q3 of every metric.
+void writeCompareCsv(const CompareResults& results, const std::string& file);
+/// compare.json: configuration, machine, wall time, and the same per-case figures.
+void writeCompareJson(const CompareResults& results, const std::string& file);
+/// runs.csv: one row per run (status, time, checks, metrics, seed).
+void writeRunsCsv(const CompareResults& results, const std::string& file);
+/// One OMPL benchmark log per world and query, `<dir>/<world>_<query>.log`; returns the files.
+std::vector<std::string> writeCompareLogs(const CompareResults& results, const std::string& dir);
+/// paths.csv (world, query, planner, run, x, y, z) with the first successful path of each case.
+void writeComparePaths(const CompareResults& results, const std::string& file);
+
+}  // namespace limbic

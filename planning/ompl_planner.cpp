@@ -1,0 +1,394 @@
+#include "planning/ompl_planner.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+namespace limbic {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+/// OMPL's process-wide state: silent console (planners never print) and a fixed global seed,
+/// set once before the first OMPL random generator exists. Per-run determinism comes from the
+/// local seeds below; the global seed only fixes generators OMPL keeps out of reach.
+void configureOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::msg::noOutputHandler();
+    constexpr std::uint_fast32_t kProcessSeed = 1;
+    ompl::RNG::setSeed(kProcessSeed);
+  });
+}
+
+/// Deterministic stream of local seeds for the random generators of one solve (splitmix64).
+class SeedSequence {
+ public:
+  explicit SeedSequence(std::uint64_t seed) : state_(seed) {}
+  std::uint_fast32_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFull);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// Queries one solve made, counted here rather than read from the shared checker's counters
+/// because other threads use the same checker at the same time.
+struct QueryTally {
+  std::atomic<std::uint64_t> point_checks{0};
+  std::atomic<std::uint64_t> segment_checks{0};
+  std::atomic<std::uint64_t> distance_queries{0};
+  std::uint64_t total() const { return point_checks + segment_checks + distance_queries; }
+};
+
+Eigen::Vector3d toEigen(const ob::State* state) {
+  const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {v[0], v[1], v[2]};
+}
+
+void fromEigen(const Eigen::Vector3d& p, ob::State* state) {
+  double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  v[0] = p.x();
+  v[1] = p.y();
+  v[2] = p.z();
+}
+
+/// A state is valid iff the robot body placed there is free (CollisionChecker::pointFree).
+class CheckerValidity final : public ob::StateValidityChecker {
+ public:
+  CheckerValidity(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
+                  QueryTally& tally)
+      : ob::StateValidityChecker(si), checker_(checker), tally_(tally) {
+    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+  }
+
+  bool isValid(const ob::State* state) const override {
+    ++tally_.point_checks;
+    return checker_.pointFree(toEigen(state));
+  }
+
+  /// Distance of the robot body to the nearest obstacle; infinite when there is none.
+  double clearance(const ob::State* state) const override {
+    ++tally_.distance_queries;
+    const ClearanceResult result = checker_.clearance(toEigen(state));
+    return result.found ? result.distance_m : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  const CollisionChecker& checker_;
+  QueryTally& tally_;
+};
+
+/// A motion is valid iff CollisionChecker::segmentFree holds, so OMPL planners and the BEL
+/// planner accept exactly the same segments.
+class CheckerMotion final : public ob::MotionValidator {
+ public:
+  CheckerMotion(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
+                QueryTally& tally)
+      : ob::MotionValidator(si), checker_(checker), tally_(tally) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    ++tally_.segment_checks;
+    return record(checker_.segmentFree(toEigen(s1), toEigen(s2)));
+  }
+
+  /// Walks s1 -> s2 at the checker's segment resolution; lastValid gets the last free sample.
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& lastValid) const override {
+    const Eigen::Vector3d a = toEigen(s1);
+    const Eigen::Vector3d b = toEigen(s2);
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / checker_.segmentResolution())));
+    for (int i = 1; i <= steps; ++i) {
+      ++tally_.point_checks;
+      if (!checker_.pointFree(a + (b - a) * (static_cast<double>(i) / steps))) {
+        lastValid.second = static_cast<double>(i - 1) / steps;
+        if (lastValid.first != nullptr) {
+          fromEigen(a + (b - a) * lastValid.second, lastValid.first);
+        }
+        return record(false);
+      }
+    }
+    return record(true);
+  }
+
+ private:
+  bool record(bool free) const {
+    ++(free ? valid_ : invalid_);
+    return free;
+  }
+
+  const CollisionChecker& checker_;
+  QueryTally& tally_;
+};
+
+/// Uniform sampler in R³ whose generator is seeded from the solve's seed sequence.
+class SeededSampler final : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint_fast32_t seed)
+      : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// An OMPL planner class whose own generator (goal bias, ...) is seeded explicitly.
+template <typename OmplClass>
+class SeededPlanner final : public OmplClass {
+ public:
+  SeededPlanner(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : OmplClass(si) {
+    this->rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededSimplifier final : public og::PathSimplifier {
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal,
+                   const ob::OptimizationObjectivePtr& objective, std::uint_fast32_t seed)
+      : og::PathSimplifier(si, goal, objective) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+ob::PlannerPtr makeOmplPlanner(OmplAlgorithm algorithm, const ob::SpaceInformationPtr& si,
+                               std::uint_fast32_t seed) {
+  switch (algorithm) {
+    case OmplAlgorithm::kRrt:
+      return std::make_shared<SeededPlanner<og::RRT>>(si, seed);
+    case OmplAlgorithm::kRrtConnect:
+      return std::make_shared<SeededPlanner<og::RRTConnect>>(si, seed);
+    case OmplAlgorithm::kRrtStar:
+      return std::make_shared<SeededPlanner<og::RRTstar>>(si, seed);
+    case OmplAlgorithm::kInformedRrtStar:
+      return std::make_shared<SeededPlanner<og::InformedRRTstar>>(si, seed);
+    case OmplAlgorithm::kPrmStar:
+      return std::make_shared<SeededPlanner<og::PRMstar>>(si, seed);
+  }
+  throw std::logic_error("makeOmplPlanner: unhandled OmplAlgorithm");
+}
+
+ob::SpaceInformationPtr makeSpaceInformation(const Bounds& bounds) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+  ob::RealVectorBounds ompl_bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    ompl_bounds.setLow(i, bounds.min[i]);
+    ompl_bounds.setHigh(i, bounds.max[i]);
+  }
+  space->setBounds(ompl_bounds);
+  return std::make_shared<ob::SpaceInformation>(space);
+}
+
+/// Hands every override to OMPL's ParamSet; throws naming the first one it refuses.
+void applyOmplParams(ob::Planner& planner, const PlannerParams& params) {
+  for (const auto& [key, value] : params) {
+    if (!planner.params().hasParam(key)) {
+      throw std::invalid_argument("planner " + planner.getName() + ": unknown parameter '" +
+                                  key + "'");
+    }
+    if (!planner.params().setParam(key, value)) {
+      throw std::invalid_argument("planner " + planner.getName() + ": bad value '" + value +
+                                  "' for parameter '" + key + "'");
+    }
+  }
+}
+
+bool parseBoolParam(const std::string& planner, const std::string& key, const std::string& v) {
+  if (v == "1" || v == "true") return true;
+  if (v == "0" || v == "false") return false;
+  throw std::invalid_argument("planner " + planner + ": parameter '" + key +
+                              "' must be 0, 1, true or false, got '" + v + "'");
+}
+
+std::uint64_t parseCountParam(const std::string& planner, const std::string& key,
+                              const std::string& v) {
+  std::size_t used = 0;
+  unsigned long long count = 0;
+  try {
+    count = std::stoull(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size() || v.front() == '-') {
+    throw std::invalid_argument("planner " + planner + ": parameter '" + key +
+                                "' must be a non-negative integer, got '" + v + "'");
+  }
+  return count;
+}
+
+PlannerStatus toLimbicStatus(ob::PlannerStatus status) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      return PlannerStatus::kExactSolution;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      return PlannerStatus::kApproximateSolution;
+    case ob::PlannerStatus::INVALID_START:
+    case ob::PlannerStatus::INVALID_GOAL:
+    case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE:
+      return PlannerStatus::kInvalidInput;
+    case ob::PlannerStatus::CRASH:
+      throw std::runtime_error("OMPL planner crashed");
+    default:  // TIMEOUT, ABORT, UNKNOWN: budget spent, nothing to return
+      return PlannerStatus::kTimeout;
+  }
+}
+
+Path toPath(const og::PathGeometric& geometric) {
+  Path path;
+  path.reserve(geometric.getStateCount());
+  for (std::size_t i = 0; i < geometric.getStateCount(); ++i) {
+    path.push_back(toEigen(geometric.getState(i)));
+  }
+  return path;
+}
+
+bool endpointsValid(const PlanningProblem& problem, QueryTally& tally) {
+  const CollisionChecker& checker = *problem.checker;
+  const auto free = [&](const Eigen::Vector3d& p) {
+    ++tally.point_checks;
+    return checker.pointFree(p);
+  };
+  const Bounds& bounds = checker.world().bounds();
+  return bounds.contains(problem.start) && bounds.contains(problem.goal) &&
+         free(problem.start) && free(problem.goal);
+}
+
+void checkProblem(const PlanningProblem& problem) {
+  if (!problem.checker) throw std::invalid_argument("planning problem without a checker");
+  if (!(problem.time_limit_s > 0.0) || !std::isfinite(problem.time_limit_s)) {
+    throw std::invalid_argument("time limit must be positive and finite, got " +
+                                std::to_string(problem.time_limit_s) + " s");
+  }
+  if (!(problem.goal_tolerance_m >= 0.0)) {
+    throw std::invalid_argument("goal tolerance must be non-negative");
+  }
+}
+
+}  // namespace
+
+OmplPlanner::OmplPlanner(std::string name, OmplAlgorithm algorithm, const PlannerParams& params)
+    : name_(std::move(name)), algorithm_(algorithm) {
+  configureOmplOnce();
+  for (const auto& [key, value] : params) {
+    if (key == kSimplifyParam) {
+      simplify_ = parseBoolParam(name_, key, value);
+    } else if (key == kIterationLimitParam) {
+      iteration_limit_ = parseCountParam(name_, key, value);
+    } else {
+      ompl_params_[key] = value;
+    }
+  }
+  // A throw-away planner over a unit box checks the overrides now, not at the first solve,
+  // and reports what is in effect.
+  Bounds unit_box;
+  unit_box.max = Eigen::Vector3d::Ones();
+  const ob::PlannerPtr probe = makeOmplPlanner(algorithm_, makeSpaceInformation(unit_box), 1);
+  probe->setName(name_);
+  applyOmplParams(*probe, ompl_params_);
+  probe->params().getParams(effective_params_);
+  effective_params_[kSimplifyParam] = simplify_ ? "1" : "0";
+  effective_params_[kIterationLimitParam] = std::to_string(iteration_limit_);
+}
+
+PlanResult OmplPlanner::solve(const PlanningProblem& problem) {
+  checkProblem(problem);
+  const auto started = std::chrono::steady_clock::now();
+  const auto elapsed_s = [&started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  PlanResult result;
+  QueryTally tally;
+  if (!endpointsValid(problem, tally)) {
+    result.status = PlannerStatus::kInvalidInput;
+    result.stats.collision_checks = tally.total();
+    result.stats.planning_time_s = elapsed_s();
+    return result;
+  }
+
+  const CollisionChecker& checker = *problem.checker;
+  SeedSequence seeds(problem.seed);
+  const ob::SpaceInformationPtr si = makeSpaceInformation(checker.world().bounds());
+  si->getStateSpace()->setStateSamplerAllocator(
+      [&seeds](const ob::StateSpace* space) -> ob::StateSamplerPtr {
+        return std::make_shared<SeededSampler>(space, seeds.next());
+      });
+  si->setStateValidityChecker(std::make_shared<CheckerValidity>(si, checker, tally));
+  si->setMotionValidator(std::make_shared<CheckerMotion>(si, checker, tally));
+  si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(si), goal(si);
+  fromEigen(problem.start, start.get());
+  fromEigen(problem.goal, goal.get());
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal, problem.goal_tolerance_m);
+  // Path length with no cost threshold: optimal planners keep improving until the limit.
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  pdef->setOptimizationObjective(objective);
+
+  const ob::PlannerPtr planner = makeOmplPlanner(algorithm_, si, seeds.next());
+  planner->setName(name_);
+  applyOmplParams(*planner, ompl_params_);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  std::atomic<std::uint64_t> evaluations{0};
+  const ob::PlannerTerminationCondition time_up =
+      ob::timedPlannerTerminationCondition(problem.time_limit_s);
+  const std::uint64_t limit = iteration_limit_;
+  const ob::PlannerTerminationCondition ptc([&] {
+    const std::uint64_t count = ++evaluations;
+    return time_up() || (limit > 0 && count > limit);
+  });
+  result.status = toLimbicStatus(planner->solve(ptc));
+
+  if (result.status == PlannerStatus::kExactSolution ||
+      result.status == PlannerStatus::kApproximateSolution) {
+    auto& geometric = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (simplify_ && result.status == PlannerStatus::kExactSolution) {
+      SeededSimplifier(si, pdef->getGoal(), objective, seeds.next()).simplifyMax(geometric);
+    }
+    result.path = toPath(geometric);
+  }
+  if (result.status == PlannerStatus::kExactSolution) {
+    // The goal region is a ball of goal_tolerance_m; end on the goal itself when it is reachable.
+    if ((result.path.back() - problem.goal).norm() > 1e-9) {
+      ++tally.segment_checks;
+      if (checker.segmentFree(result.path.back(), problem.goal)) {
+        result.path.push_back(problem.goal);
+      }
+    }
+    // Independent of what OMPL believed: a path that fails the checker is never a success.
+    if (checker.validatePath(result.path)) {
+      result.status = PlannerStatus::kApproximateSolution;
+    }
+  }
+  result.stats.iterations = evaluations;
+  result.stats.collision_checks = tally.total();
+  result.stats.planning_time_s = elapsed_s();
+  return result;
+}
+
+}  // namespace limbic

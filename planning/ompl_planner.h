@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// OMPL's geometric planners behind limbic's Planner interface. The state space is R³ over the
+/// world bounds (the robot is a sphere or an axis-aligned box, so orientation does not matter);
+/// validity and motion checks go to the problem's CollisionChecker, the same object every
+/// planner uses. OMPL stays behind this header: nothing here includes it.
+
+#include <string>
+
+#include "planning/planner.h"
+
+namespace limbic {
+
+/// The OMPL planners limbic exposes; each maps to one ompl::geometric class.
+enum class OmplAlgorithm {
+  kRrt,              ///< ompl::geometric::RRT, the seed's baseline (section 6.4)
+  kRrtConnect,       ///< ompl::geometric::RRTConnect
+  kRrtStar,          ///< ompl::geometric::RRTstar (asymptotically optimal, runs to the limit)
+  kInformedRrtStar,  ///< ompl::geometric::InformedRRTstar (asymptotically optimal)
+  kPrmStar,          ///< ompl::geometric::PRMstar (asymptotically optimal, multi-query)
+};
+
+/// Parameters that limbic adds to the ones the OMPL planner declares.
+inline constexpr const char* kSimplifyParam = "simplify";  ///< "1": OMPL PathSimplifier
+/// Budget of termination-condition evaluations (the RRT family makes one per iteration);
+/// "0" means none. With a budget the result no longer depends on machine speed or load.
+inline constexpr const char* kIterationLimitParam = "iteration_limit";
+
+/// One OMPL planner configuration. Every solve builds a fresh OMPL space, problem and planner,
+/// so one instance can solve many problems, and instances on different threads share nothing
+/// but the (thread-safe) checker.
+///
+/// Determinism: the sampler, planner and simplifier random generators get local seeds derived
+/// from PlanningProblem::seed, so a seed fixes the path whatever other threads do, for planners
+/// that stop on their first solution (rrt, rrtconnect) and for anytime planners run under an
+/// iteration_limit. Known exceptions, from OMPL's design: PRM* checks for solutions on a second
+/// thread, and InformedRRT*'s informed sampler keeps its generator private, so their runs are
+/// reproducible only statistically.
+class OmplPlanner final : public Planner {
+ public:
+  /// Throws std::invalid_argument naming the parameter when OMPL's planner does not declare it
+  /// or rejects its value.
+  OmplPlanner(std::string name, OmplAlgorithm algorithm, const PlannerParams& params);
+
+  std::string name() const override { return name_; }
+  /// Every parameter the OMPL planner declares plus limbic's, with the values in effect
+  /// ("0" for OMPL's range means "chosen by OMPL at setup").
+  PlannerParams params() const override { return effective_params_; }
+  /// Throws std::invalid_argument for a problem without checker or with a time limit that is
+  /// not positive and finite.
+  PlanResult solve(const PlanningProblem& problem) override;
+
+ private:
+  std::string name_;
+  OmplAlgorithm algorithm_;
+  PlannerParams ompl_params_;  ///< overrides handed to OMPL's ParamSet at every solve
+  bool simplify_ = false;
+  std::uint64_t iteration_limit_ = 0;
+  PlannerParams effective_params_;
+};
+
+}  // namespace limbic

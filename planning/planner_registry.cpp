@@ -1,0 +1,71 @@
+// The one place planner names live. Adding a planner is one source file and one line below.
+#include <algorithm>
+#include <functional>
+#include <stdexcept>
+
+#include "planning/ompl_planner.h"
+#include "planning/planner.h"
+
+namespace limbic {
+namespace {
+
+struct RegistryEntry {
+  std::string name;
+  std::function<std::unique_ptr<Planner>(const PlannerParams&)> make;
+};
+
+RegistryEntry omplEntry(const std::string& name, OmplAlgorithm algorithm) {
+  return {name, [name, algorithm](const PlannerParams& params) {
+            return std::make_unique<OmplPlanner>(name, algorithm, params);
+          }};
+}
+
+/// Registration order is the order of plannerNames(); the first entry is the default planner.
+const std::vector<RegistryEntry>& registry() {
+  static const std::vector<RegistryEntry> entries = {
+      omplEntry("rrt", OmplAlgorithm::kRrt),
+      omplEntry("rrtconnect", OmplAlgorithm::kRrtConnect),
+      omplEntry("rrtstar", OmplAlgorithm::kRrtStar),
+      omplEntry("informedrrtstar", OmplAlgorithm::kInformedRrtStar),
+      omplEntry("prmstar", OmplAlgorithm::kPrmStar),
+  };
+  return entries;
+}
+
+}  // namespace
+
+std::string toString(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kExactSolution:
+      return "exact_solution";
+    case PlannerStatus::kApproximateSolution:
+      return "approximate_solution";
+    case PlannerStatus::kTimeout:
+      return "timeout";
+    case PlannerStatus::kInfeasible:
+      return "infeasible";
+    case PlannerStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& params) {
+  const auto& entries = registry();
+  const auto it = std::find_if(entries.begin(), entries.end(),
+                               [&name](const RegistryEntry& entry) { return entry.name == name; });
+  if (it == entries.end()) {
+    std::string known;
+    for (const auto& entry : entries) known += (known.empty() ? "" : ", ") + entry.name;
+    throw std::invalid_argument("unknown planner '" + name + "' (known: " + known + ")");
+  }
+  return it->make(params);
+}
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.name);
+  return names;
+}
+
+}  // namespace limbic
