@@ -1,0 +1,159 @@
+// `limbic world FILE`: loads a world and prints what it holds and how its queries stand.
+#include <Eigen/Core>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "apps/commands.h"
+#include "geometry/collision_checker.h"
+#include "geometry/world.h"
+
+namespace limbic::app {
+namespace {
+
+std::string shapeName(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::kMesh: return "mesh";
+    case ShapeKind::kBox: return "box";
+    case ShapeKind::kSphere: return "sphere";
+    case ShapeKind::kCylinder: return "cylinder";
+  }
+  return "unknown";
+}
+
+std::string motionName(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::kBackAndForth: return "back_and_forth";
+    case MotionKind::kCircle: return "circle";
+    case MotionKind::kWaypointLoop: return "waypoint_loop";
+  }
+  return "unknown";
+}
+
+std::string text(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out << std::setprecision(4) << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+nlohmann::json toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+struct EndpointStatus {
+  bool free = false;
+  double clearance_m = 0.0;
+};
+
+struct QueryStatus {
+  const Query* query = nullptr;
+  double robot_radius_m = 0.0;
+  EndpointStatus start, goal;
+};
+
+std::vector<QueryStatus> queryStatuses(const std::shared_ptr<const World>& world) {
+  std::vector<QueryStatus> out;
+  for (const Query& q : world->queries()) {
+    const double radius_m = q.robot_radius_m.value_or(world->defaultRobotRadius());
+    const CollisionChecker checker(world, RobotBody::sphere(radius_m));
+    const auto status = [&checker](const Eigen::Vector3d& p) {
+      return EndpointStatus{checker.pointFree(p), checker.clearance(p).distance_m};
+    };
+    out.push_back({&q, radius_m, status(q.start), status(q.goal)});
+  }
+  return out;
+}
+
+nlohmann::json obstacleJson(const ObstacleInfo& o) {
+  nlohmann::json j = {{"name", o.name},
+                      {"shape", shapeName(o.shape)},
+                      {"triangles", o.triangles},
+                      {"aabb_min", toJson(o.world_aabb.min())},
+                      {"aabb_max", toJson(o.world_aabb.max())}};
+  if (o.motion) j["motion"] = motionName(*o.motion);
+  return j;
+}
+
+void printJson(const World& world, const std::vector<QueryStatus>& queries) {
+  nlohmann::json j = {{"name", world.name()},
+                      {"file", world.sourcePath()},
+                      {"bounds_min", toJson(world.bounds().min)},
+                      {"bounds_max", toJson(world.bounds().max)},
+                      {"robot_radius_m", world.defaultRobotRadius()},
+                      {"solvable", world.solvable()},
+                      {"triangles", world.triangleCount()},
+                      {"static_obstacles", nlohmann::json::array()},
+                      {"moving_obstacles", nlohmann::json::array()},
+                      {"queries", nlohmann::json::array()}};
+  for (const ObstacleInfo& o : world.staticObstacles()) j["static_obstacles"].push_back(obstacleJson(o));
+  for (const ObstacleInfo& o : world.movingObstacles()) j["moving_obstacles"].push_back(obstacleJson(o));
+  for (const QueryStatus& s : queries) {
+    const auto end = [](const Eigen::Vector3d& p, const EndpointStatus& e) {
+      return nlohmann::json{{"position", toJson(p)}, {"free", e.free}, {"clearance_m", e.clearance_m}};
+    };
+    j["queries"].push_back({{"name", s.query->name},
+                            {"robot_radius_m", s.robot_radius_m},
+                            {"start", end(s.query->start, s.start)},
+                            {"goal", end(s.query->goal, s.goal)},
+                            {"straight_line_m", (s.query->goal - s.query->start).norm()}});
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+void printObstacle(const ObstacleInfo& o) {
+  std::cout << "  " << std::left << std::setw(16) << o.name << std::setw(9) << shapeName(o.shape);
+  if (o.motion) std::cout << std::setw(15) << motionName(*o.motion);
+  if (o.shape == ShapeKind::kMesh) std::cout << o.triangles << " triangles, ";
+  std::cout << "box " << text(o.world_aabb.min()) << " .. " << text(o.world_aabb.max())
+            << (o.motion ? " at t = 0" : "") << "\n";
+}
+
+void printText(const World& world, const std::vector<QueryStatus>& queries) {
+  std::cout << std::setprecision(4) << "world " << world.name() << " (" << world.sourcePath()
+            << ")\n"
+            << "bounds: " << text(world.bounds().min) << " .. " << text(world.bounds().max)
+            << " m\n"
+            << "robot radius: " << world.defaultRobotRadius() << " m (default)\n"
+            << "solvable: " << (world.solvable() ? "yes" : "no (built to have no path)") << "\n"
+            << "static obstacles: " << world.staticObstacles().size() << ", "
+            << world.triangleCount() << " mesh triangles in all\n";
+  for (const ObstacleInfo& o : world.staticObstacles()) printObstacle(o);
+  std::cout << "moving obstacles: " << world.movingObstacles().size() << "\n";
+  for (const ObstacleInfo& o : world.movingObstacles()) printObstacle(o);
+  std::cout << "queries: " << queries.size() << "\n";
+  for (const QueryStatus& s : queries) {
+    const auto end = [](const EndpointStatus& e) {
+      std::ostringstream out;
+      out << std::setprecision(3) << (e.free ? "free" : "NOT FREE") << ", clearance "
+          << e.clearance_m << " m";
+      return out.str();
+    };
+    std::cout << "  " << s.query->name << " (robot radius " << s.robot_radius_m
+              << " m, straight line " << (s.query->goal - s.query->start).norm() << " m)\n"
+              << "    start " << text(s.query->start) << ": " << end(s.start) << "\n"
+              << "    goal  " << text(s.query->goal) << ": " << end(s.goal) << "\n";
+  }
+}
+
+}  // namespace
+
+void addWorldCommand(CLI::App& root, int& exit_code) {
+  auto* cmd = root.add_subcommand("world", "Load a world file and print its summary");
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("file", *file, "World YAML file")->required();
+  cmd->add_flag("--json", *json, "Print the summary as JSON");
+  cmd->callback([file, json, &exit_code] {
+    const std::shared_ptr<const World> world = World::load(*file);
+    const std::vector<QueryStatus> queries = queryStatuses(world);
+    if (*json) {
+      printJson(*world, queries);
+    } else {
+      printText(*world, queries);
+    }
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace limbic::app

@@ -119,12 +119,14 @@ TriangleMesh Primitive::tessellate() const {
   throw std::logic_error("Primitive::tessellate: a mesh is not a primitive");
 }
 
-SolidGeometry SolidGeometry::fromMesh(TriangleMesh mesh) {
+SolidGeometry SolidGeometry::fromMeshes(const std::vector<TriangleMesh>& meshes) {
   SolidGeometry solid;
-  solid.fcl_ = makeBvh(mesh);
-  solid.closed_parts_ = closedSolids(mesh);
-  solid.local_box_ = mesh.boundingBox();
-  solid.triangles_ = std::move(mesh);
+  for (const TriangleMesh& mesh : meshes) {
+    solid.triangles_.append(mesh);
+    for (ClosedSolid& part : closedSolids(mesh)) solid.closed_parts_.push_back(std::move(part));
+  }
+  solid.fcl_ = makeBvh(solid.triangles_);
+  solid.local_box_ = solid.triangles_.boundingBox();
   return solid;
 }
 
@@ -141,8 +143,7 @@ bool SolidGeometry::contains(const Eigen::Vector3d& p) const {
   if (!local_box_.contains(p)) return false;
   Eigen::Vector3d unused;
   if (primitive_) return primitive_->signedDistance(p, unused) < 0.0;
-  return std::any_of(closed_parts_.begin(), closed_parts_.end(),
-                     [&p](const ClosedSolid& part) { return part.contains(p); });
+  return insideClosedSolids(closed_parts_, p);
 }
 
 SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,

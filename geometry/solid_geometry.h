@@ -41,8 +41,10 @@ struct SurfacePoint {
 /// for primitives; `primitive` is set exactly for primitives; `triangles` is never empty.
 class SolidGeometry {
  public:
-  /// Mesh already in its own frame (pose and scale applied by the caller).
-  static SolidGeometry fromMesh(TriangleMesh mesh);
+  /// Meshes already in the solid's frame (pose and scale applied by the caller), merged into
+  /// one BVH. Each mesh's closed parts are oriented on their own (see closedSolids()), so one
+  /// file wound inside out does not turn another's bodies into cavities.
+  static SolidGeometry fromMeshes(const std::vector<TriangleMesh>& meshes);
   static SolidGeometry fromPrimitive(const Primitive& primitive);
 
   const fcl::CollisionGeometryd& fcl() const { return *fcl_; }

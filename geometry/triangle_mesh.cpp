@@ -157,7 +157,26 @@ std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
     }
     if (everyEdgeSharedTwice(welded)) solids.emplace_back(std::move(corners), box);
   }
+  double total_volume = 0.0;
+  for (const ClosedSolid& s : solids) total_volume += s.signedVolume();
+  const int file_winding = total_volume < 0.0 ? -1 : 1;
+  for (ClosedSolid& s : solids) s.setOrientation(file_winding * (s.signedVolume() < 0.0 ? -1 : 1));
   return solids;
+}
+
+bool insideClosedSolids(const std::vector<ClosedSolid>& solids, const Eigen::Vector3d& p) {
+  int winding = 0;
+  for (const ClosedSolid& s : solids) {
+    if (s.contains(p)) winding += s.orientation();
+  }
+  return winding > 0;
+}
+
+double ClosedSolid::signedVolume() const {
+  // Divergence theorem: sum of signed tetrahedra spanned by the origin and each triangle.
+  double six_volume = 0.0;
+  for (const auto& [a, b, c] : triangles_) six_volume += a.dot(b.cross(c));
+  return six_volume / 6.0;
 }
 
 ClosedSolid::ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles,

@@ -30,12 +30,18 @@ TriangleMesh sphereMesh(double radius_m, int slices = 16, int stacks = 8);
 /// Closed cylinder along z, centred on the origin (FCL's convention), `sides` facets.
 TriangleMesh cylinderMesh(double radius_m, double height_m, int sides = 16);
 
-/// One connected, closed (watertight) part of a mesh: it bounds a solid region.
+/// One connected, closed (watertight) part of a mesh: it bounds a region of space.
 /// Invariant: every edge of `triangles` is shared by exactly two of its triangles.
 class ClosedSolid {
  public:
   ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles, Eigen::AlignedBox3d box);
   const Eigen::AlignedBox3d& boundingBox() const { return box_; }
+  /// Volume enclosed, positive when the triangles face outwards (counter-clockwise seen from
+  /// outside), negative for an inward-facing surface such as the wall of a cavity.
+  double signedVolume() const;
+  /// +1 for a body, -1 for a cavity (see closedSolids()).
+  int orientation() const { return orientation_; }
+  void setOrientation(int orientation) { orientation_ = orientation; }
   /// True when p lies inside the solid: ray parity, voted over three skew ray directions so
   /// that a ray grazing an edge or vertex cannot flip the answer.
   bool contains(const Eigen::Vector3d& p) const;
@@ -44,10 +50,19 @@ class ClosedSolid {
   int crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
   std::vector<std::array<Eigen::Vector3d, 3>> triangles_;
   Eigen::AlignedBox3d box_;
+  int orientation_ = 1;
 };
 
 /// Splits `mesh` into edge-connected components and keeps those that are closed. Open parts
 /// (a single wall plane, a terrain sheet) bound no volume and are only surfaces.
+/// Each part's orientation is the sign of its volume, so an inward-facing part nested in an
+/// outward one is a cavity (a hollow shell); if the parts' volumes sum to a negative number
+/// the file is taken to be wound inside out and every orientation is flipped.
 std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh);
+
+/// Generalised winding number of a mesh's closed parts: p is inside the solid when the
+/// orientations of the parts containing it sum to > 0 (overlapping bodies count once,
+/// a point in a cavity of a hollow shell is outside).
+bool insideClosedSolids(const std::vector<ClosedSolid>& solids, const Eigen::Vector3d& p);
 
 }  // namespace limbic

@@ -226,7 +226,7 @@ class WorldParser {
 
   void parseStatic(const YAML::Node& list, World::Impl& impl) const {
     expectSequence(list, "obstacles");
-    TriangleMesh merged;
+    std::vector<TriangleMesh> meshes;
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string path = item("obstacles", i);
       const YAML::Node entry = list[i];
@@ -244,7 +244,7 @@ class WorldParser {
         const TriangleMesh placed = spec.mesh.transformed(Eigen::Affine3d(pose));
         info.triangles = placed.triangles.size();
         info.world_aabb = placed.boundingBox();
-        merged.append(placed);
+        meshes.push_back(placed);
       } else {
         PlacedSolid solid{SolidGeometry::fromPrimitive(spec.primitive), pose};
         info.world_aabb = transformedBox(solid.geometry.localBox(), pose);
@@ -253,7 +253,7 @@ class WorldParser {
       impl.triangle_count += info.triangles;
       impl.static_info.push_back(std::move(info));
     }
-    if (!merged.empty()) impl.static_meshes = SolidGeometry::fromMesh(std::move(merged));
+    if (!meshes.empty()) impl.static_meshes = SolidGeometry::fromMeshes(meshes);
   }
 
   void parseMoving(const YAML::Node& list, World::Impl& impl) const {
@@ -266,7 +266,7 @@ class WorldParser {
       ShapeSpec spec = shape(entry, path);
       const std::size_t triangles = spec.kind == ShapeKind::kMesh ? spec.mesh.triangles.size() : 0;
       SolidGeometry geometry = spec.kind == ShapeKind::kMesh
-                                   ? SolidGeometry::fromMesh(std::move(spec.mesh))
+                                   ? SolidGeometry::fromMeshes({spec.mesh})
                                    : SolidGeometry::fromPrimitive(spec.primitive);
       MovingSolid solid{std::move(geometry), rotation(entry, path),
                         motion(required(entry, "motion", path), child(path, "motion"))};
