@@ -17,5 +17,9 @@ inline constexpr int kExitTaskFailed = 3;
 /// process exit code in `exit_code`. A callback may throw std::invalid_argument for bad input
 /// (exit 2); any other exception is an internal error (exit 1).
 void addWorldCommand(CLI::App& root, int& exit_code);
+void addPlanCommand(CLI::App& root, int& exit_code);
+void addCompareCommand(CLI::App& root, int& exit_code);
+void addRegressCommand(CLI::App& root, int& exit_code);
+void addFlyCommand(CLI::App& root, int& exit_code);
 
 }  // namespace limbic::app

@@ -13,6 +13,10 @@ int main(int argc, char** argv) {
 
   int exit_code = kExitOk;
   addWorldCommand(root, exit_code);
+  addPlanCommand(root, exit_code);
+  addCompareCommand(root, exit_code);
+  addRegressCommand(root, exit_code);
+  addFlyCommand(root, exit_code);
 
   try {
     root.parse(argc, argv);

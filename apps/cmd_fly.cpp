@@ -1,0 +1,236 @@
+// `limbic fly --scenario ...`: flies the seed's chapter-2 scenarios with one or more controllers
+// and writes trajectory.csv, summary.json, plots and (for several runs) a comparison table.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/commands.h"
+#include "apps/plotting.h"
+#include "control/controller.h"
+#include "control/scenario.h"
+#include "control/yaml_fields.h"
+
+namespace limbic::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FlyOptions {
+  std::string scenario;
+  std::string controllers = "bel,pid";
+  std::vector<std::string> gains_files;
+  std::string params_file;
+  std::uint64_t seed = 1;
+  std::string out_dir = "results/fly";
+  double physics_rate_hz = 1000.0;
+  double control_rate_hz = 100.0;
+  std::string rotor_model = "dc";
+  bool plots = true;
+};
+
+std::vector<std::string> splitCommaList(const std::string& list) {
+  std::vector<std::string> items;
+  std::stringstream stream(list);
+  for (std::string item; std::getline(stream, item, ',');) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+/// One controller per requested name: the gains file that names it, else the shipped default.
+std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& options,
+                                                         const QuadrotorParams& nominal) {
+  std::vector<ControllerGains> files;
+  for (const std::string& path : options.gains_files) files.push_back(loadControllerGains(path));
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (const std::string& name : splitCommaList(options.controllers)) {
+    ControllerGains gains;
+    for (const ControllerGains& file : files) {
+      if (file.controller == name) gains = file;
+    }
+    controllers.push_back(makeController(gains.controller.empty() ? defaultControllerGains(name) : gains, nominal));
+  }
+  for (const ControllerGains& file : files) {
+    bool used = false;
+    for (const auto& controller : controllers) used = used || controller->name() == file.controller;
+    if (!used) throw std::invalid_argument(file.source + ": gains for '" + file.controller + "', which --controller does not fly");
+  }
+  if (controllers.empty()) throw std::invalid_argument("--controller: no controller given");
+  return controllers;
+}
+
+std::vector<Scenario> requestedScenarios(const std::string& name) {
+  if (name.empty()) throw std::invalid_argument("fly: --scenario is required (takeoff|square|disturbance|uncertainty|all)");
+  std::vector<Scenario> scenarios;
+  for (const std::string& each : name == "all" ? scenarioNames() : std::vector<std::string>{name}) {
+    for (Scenario& s : makeScenarios(each)) scenarios.push_back(std::move(s));
+  }
+  return scenarios;
+}
+
+RotorModel parseRotorModel(const std::string& name) {
+  if (name == "dc") return RotorModel::kDcMotor;
+  if (name == "first-order") return RotorModel::kFirstOrder;
+  throw std::invalid_argument("--rotor-model: unknown model '" + name + "' (known: dc|first-order)");
+}
+
+void writeTrajectoryCsv(const FlightResult& result, const fs::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << "time_s,ref_x_m,ref_y_m,ref_z_m,ref_vx_mps,ref_vy_mps,ref_vz_mps,ref_yaw_rad,"
+         "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,p_radps,q_radps,r_radps,"
+         "omega1_radps,omega2_radps,omega3_radps,omega4_radps,u1_n,u2_nm,u3_nm,u4_nm,"
+         "omega1_cmd_radps,omega2_cmd_radps,omega3_cmd_radps,omega4_cmd_radps\n";
+  out << std::setprecision(9);
+  for (const FlightSample& s : result.log) {
+    out << s.time_s;
+    for (int i = 0; i < 3; ++i) out << ',' << s.reference.position_m[i];
+    for (int i = 0; i < 3; ++i) out << ',' << s.reference.velocity_mps[i];
+    out << ',' << s.reference.yaw_rad;
+    for (int i = 0; i < 16; ++i) out << ',' << s.state.x[i];
+    for (int i = 0; i < 4; ++i) out << ',' << s.desired_input[i];
+    for (int i = 0; i < 4; ++i) out << ',' << s.rotor_speed_command[i];
+    out << '\n';
+  }
+}
+
+nlohmann::json summaryJson(const FlightResult& result) {
+  const FlightMetrics& m = result.metrics;
+  return {{"scenario", result.scenario},
+          {"controller", result.controller},
+          {"stable", m.stable},
+          {"rmse_position_m", m.rmse_position_m},
+          {"max_position_error_m", m.max_position_error_m},
+          {"max_attitude_deg", m.max_attitude_deg},
+          {"overshoot_z_m", m.overshoot_z_m},
+          {"settling_time_s", m.settling_time_s},
+          {"control_effort", m.control_effort},
+          {"energy_j", m.energy_j},
+          {"sim_steps", m.sim_steps},
+          {"flight_time_s", m.flight_time_s}};
+}
+
+void writeJson(const nlohmann::json& json, const fs::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << json.dump(2) << "\n";
+}
+
+std::string formatNumber(double value, int precision) {
+  if (std::isnan(value)) return "n/a";
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(precision) << value;
+  return text.str();
+}
+
+/// table.md, table.csv and table.json: one row per (scenario, controller) run.
+void writeComparisonTable(const std::vector<FlightResult>& results, const fs::path& dir) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::ofstream csv(dir / "table.csv");
+  std::ofstream md(dir / "table.md");
+  if (!csv || !md) throw std::runtime_error("cannot write the comparison table in " + dir.string());
+  csv << "scenario,controller,stable,rmse_position_m,max_position_error_m,max_attitude_deg,overshoot_z_m,"
+         "settling_time_s,control_effort,energy_j,sim_steps\n";
+  md << "| scenario | controller | stable | RMSE pos [m] | max pos err [m] | max attitude [deg] | "
+        "overshoot z [m] | settling [s] | effort ∫ΣU² dt | energy [J] | sim steps |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const FlightResult& r : results) {
+    const FlightMetrics& m = r.metrics;
+    rows.push_back(summaryJson(r));
+    csv << r.scenario << ',' << r.controller << ',' << (m.stable ? "true" : "false") << ','
+        << m.rmse_position_m << ',' << m.max_position_error_m << ',' << m.max_attitude_deg << ','
+        << m.overshoot_z_m << ',' << m.settling_time_s << ',' << m.control_effort << ',' << m.energy_j << ','
+        << m.sim_steps << '\n';
+    md << "| " << r.scenario << " | " << r.controller << " | " << (m.stable ? "yes" : "no") << " | "
+       << formatNumber(m.rmse_position_m, 4) << " | " << formatNumber(m.max_position_error_m, 4) << " | "
+       << formatNumber(m.max_attitude_deg, 2) << " | " << formatNumber(m.overshoot_z_m, 4) << " | "
+       << formatNumber(m.settling_time_s, 2) << " | " << formatNumber(m.control_effort, 1) << " | "
+       << formatNumber(m.energy_j, 1) << " | " << m.sim_steps << " |\n";
+  }
+  writeJson(rows, dir / "table.json");
+}
+
+std::string folderName(const std::string& scenario) {
+  std::string name = scenario;
+  for (char& c : name) {
+    if (c == '+') c = 'p';
+    if (c == '-') c = 'm';
+  }
+  return name;
+}
+
+void printSummaryLine(const FlightResult& r) {
+  const FlightMetrics& m = r.metrics;
+  std::cout << std::left << std::setw(16) << r.scenario << std::setw(5) << r.controller
+            << (m.stable ? " stable  " : " UNSTABLE") << "  rmse " << formatNumber(m.rmse_position_m, 4)
+            << " m  max err " << formatNumber(m.max_position_error_m, 4) << " m  max att "
+            << formatNumber(m.max_attitude_deg, 2) << " deg  settle " << formatNumber(m.settling_time_s, 2)
+            << " s\n";
+}
+
+int runFly(const FlyOptions& options) {
+  const std::string params_path =
+      options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file;
+  const QuadrotorParams nominal = loadQuadrotorParams(params_path);
+  const auto controllers = makeControllers(options, nominal);
+  const std::vector<Scenario> scenarios = requestedScenarios(options.scenario);
+  RunOptions run;
+  run.simulation.physics_rate_hz = options.physics_rate_hz;
+  run.simulation.control_rate_hz = options.control_rate_hz;
+  run.simulation.rotor_model = parseRotorModel(options.rotor_model);
+  run.simulation.seed = options.seed;
+
+  const fs::path out_dir(options.out_dir);
+  const bool flat = scenarios.size() == 1 && controllers.size() == 1;
+  std::vector<FlightResult> results;
+  for (const Scenario& scenario : scenarios) {
+    const fs::path scenario_dir = flat ? out_dir : out_dir / folderName(scenario.name);
+    std::vector<std::string> plot_args = {"--out-dir", scenario_dir.string(), "--title", scenario.name};
+    for (const auto& controller : controllers) {
+      FlightResult result = runScenario(scenario, *controller, nominal, run);
+      const fs::path run_dir = flat ? out_dir : scenario_dir / controller->name();
+      fs::create_directories(run_dir);
+      writeTrajectoryCsv(result, run_dir / "trajectory.csv");
+      writeJson(summaryJson(result), run_dir / "summary.json");
+      plot_args.push_back(controller->name() + "=" + (run_dir / "trajectory.csv").string());
+      printSummaryLine(result);
+      result.log.clear();
+      results.push_back(std::move(result));
+    }
+    if (options.plots) runPlotScript("plot_flight.py", plot_args);
+  }
+  if (results.size() > 1) {
+    writeComparisonTable(results, out_dir);
+    std::cout << "comparison table: " << (out_dir / "table.md").string() << "\n";
+  }
+  bool all_stable = true;
+  for (const FlightResult& r : results) all_stable = all_stable && r.metrics.stable;
+  return all_stable ? kExitOk : kExitTaskFailed;
+}
+
+}  // namespace
+
+void addFlyCommand(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<FlyOptions>();
+  CLI::App* fly = root.add_subcommand("fly", "Fly the seed's controller scenarios (chapter 2.4) and compare controllers");
+  fly->add_option("--scenario", options->scenario, "takeoff|square|disturbance|uncertainty|all");
+  fly->add_option("--controller", options->controllers, "Comma-separated controller names (bel,pid)")
+      ->capture_default_str();
+  fly->add_option("--gains", options->gains_files, "Gains YAML (its 'controller' key says whose); repeatable");
+  fly->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)");
+  fly->add_option("--seed", options->seed, "Sensor-noise seed")->capture_default_str();
+  fly->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
+  fly->add_option("--physics-rate", options->physics_rate_hz, "RK4 rate [Hz]")->capture_default_str();
+  fly->add_option("--control-rate", options->control_rate_hz, "Controller rate [Hz]")->capture_default_str();
+  fly->add_option("--rotor-model", options->rotor_model, "dc (eq. 6.3 motors) | first-order")->capture_default_str();
+  fly->add_flag("!--no-plots", options->plots, "Skip the PNG plots");
+  fly->callback([options, &exit_code] { exit_code = runFly(*options); });
+}
+
+}  // namespace limbic::app

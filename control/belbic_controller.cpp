@@ -1,0 +1,85 @@
+#include "control/belbic_controller.h"
+
+#include "control/yaml_fields.h"
+
+namespace limbic {
+
+namespace {
+Eigen::Vector4d integralLimits(const BelbicGains& g) {
+  return {g.axes[0].integral_limit, g.axes[1].integral_limit, g.axes[2].integral_limit,
+          g.axes[3].integral_limit};
+}
+
+double weighted(const Eigen::Vector3d& gains, const ErrorTerms& e) {
+  return gains[0] * e.error + gains[1] * e.integral + gains[2] * e.rate;
+}
+}  // namespace
+
+BelbicGains BelbicGains::fromYaml(const YAML::Node& root, const std::string& where) {
+  namespace yf = yaml_fields;
+  BelbicGains g;
+  g.position_xy = PositionLoopGains::fromYaml(yf::section(root, "position_xy", where), where + ": position_xy");
+  for (int i = 0; i < 4; ++i) {
+    const std::string axis_where = where + ": " + kInnerAxisNames[i];
+    const YAML::Node node = yf::section(root, kInnerAxisNames[i], where);
+    BelbicAxisGains& axis = g.axes[i];
+    for (int k = 0; k < 3; ++k) {
+      axis.si_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 1), axis_where);
+      axis.es_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 4), axis_where);
+    }
+    axis.rates = {yf::nonNegative(node, "kv", axis_where), yf::nonNegative(node, "kw", axis_where)};
+    axis.integral_limit = yf::nonNegative(node, "integral_limit", axis_where);
+  }
+  return g;
+}
+
+YAML::Node BelbicGains::toYaml() const {
+  YAML::Node root;
+  root["position_xy"] = position_xy.toYaml();
+  for (int i = 0; i < 4; ++i) {
+    YAML::Node node;
+    for (int k = 0; k < 3; ++k) {
+      node["k" + std::to_string(k + 1)] = axes[i].si_gains[k];
+    }
+    for (int k = 0; k < 3; ++k) {
+      node["k" + std::to_string(k + 4)] = axes[i].es_gains[k];
+    }
+    node["kv"] = axes[i].rates.amygdala;
+    node["kw"] = axes[i].rates.orbitofrontal;
+    node["integral_limit"] = axes[i].integral_limit;
+    root[kInnerAxisNames[i]] = node;
+  }
+  return root;
+}
+
+BelbicController::BelbicController(const BelbicGains& gains, const QuadrotorParams& nominal)
+    : gains_(gains),
+      nominal_mass_kg_(nominal.mass_kg),
+      gravity_mps2_(nominal.gravity_mps2),
+      errors_(gains.position_xy, integralLimits(gains), nominal.gravity_mps2),
+      units_{BelUnit<1>(gains.axes[0].rates), BelUnit<1>(gains.axes[1].rates),
+             BelUnit<1>(gains.axes[2].rates), BelUnit<1>(gains.axes[3].rates)} {}
+
+void BelbicController::reset() {
+  errors_.reset();
+  for (BelUnit<1>& unit : units_) unit.reset();
+}
+
+ControlInput BelbicController::compute(const ReferenceSample& reference, const QuadrotorState& measured,
+                                       double dt_s) {
+  const InnerLoopErrors e = errors_.update(reference, measured, dt_s);
+  ControlInput u;
+  for (int i = 0; i < 4; ++i) {
+    const double sensory_input = weighted(gains_.axes[i].si_gains, e.axis[i]);   // eq. 2.16
+    const double emotional_signal = weighted(gains_.axes[i].es_gains, e.axis[i]);  // eq. 2.17
+    u[i] = units_[i].step(sensory_input, emotional_signal);                        // eq. 2.18
+  }
+  u[0] = collectiveThrust(u[0], reference, measured, nominal_mass_kg_, gravity_mps2_);
+  return u;
+}
+
+std::unique_ptr<Controller> BelbicController::clone() const {
+  return std::make_unique<BelbicController>(*this);
+}
+
+}  // namespace limbic

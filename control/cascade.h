@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The cascade both controllers share (Bouabdallah's structure, seed figure 2.3):
+///   outer loop   X/Y position error → desired roll/pitch (a PID on acceleration, inverted
+///                through the small-angle form of eq. 2.1),
+///   inner loops  Z → U1, roll → U2, pitch → U3, yaw → U4, each fed by `AxisError` terms.
+/// Controllers differ only in the law that turns the inner-loop error terms into U.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <string>
+
+#include "control/quadrotor_model.h"
+#include "control/reference.h"
+
+namespace limbic {
+
+/// Gains-file section names of the inner loops, in U1..U4 order.
+inline constexpr const char* kInnerAxisNames[4] = {"altitude", "roll", "pitch", "yaw"};
+
+/// e, ∫e and ė of one controlled axis at one control step.
+struct ErrorTerms {
+  double error = 0.0;
+  double integral = 0.0;
+  double rate = 0.0;
+};
+
+/// Integrates one axis error with a clamp on |∫e| (anti-windup under rotor saturation).
+class AxisError {
+ public:
+  explicit AxisError(double integral_limit = 0.0) : integral_limit_(integral_limit) {}
+  void reset() { integral_ = 0.0; }
+  /// `error_rate` is the measured ė (velocity or body-rate error), never a finite difference.
+  ErrorTerms update(double error, double error_rate, double dt_s);
+
+ private:
+  double integral_limit_;
+  double integral_ = 0.0;
+};
+
+/// Gains of the outer X/Y loop.
+struct PositionLoopGains {
+  double kp = 0.0, ki = 0.0, kd = 0.0;  ///< on position error [1/s², 1/s³, 1/s]
+  double integral_limit_ms = 0.0;
+  double max_tilt_rad = 0.0;
+
+  static PositionLoopGains fromYaml(const YAML::Node& node, const std::string& where);
+  YAML::Node toYaml() const;
+};
+
+/// Outer loop: desired roll and pitch from the X/Y reference (a PID plus acceleration feed-forward).
+class PositionLoop {
+ public:
+  PositionLoop(const PositionLoopGains& gains, double gravity_mps2);
+  void reset();
+  /// Returns (φ_d, θ_d), each clamped to ±max_tilt.
+  Eigen::Vector2d desiredRollPitch(const ReferenceSample& reference, const QuadrotorState& measured,
+                                   double dt_s);
+  const PositionLoopGains& gains() const { return gains_; }
+
+ private:
+  PositionLoopGains gains_;
+  double gravity_mps2_;
+  AxisError x_error_, y_error_;
+};
+
+/// The four inner-loop error terms of one control step, for altitude, roll, pitch, yaw.
+struct InnerLoopErrors {
+  ErrorTerms axis[4];
+};
+
+/// Inner-loop error bookkeeping shared by all controllers: runs the outer loop, then forms the
+/// altitude, roll, pitch and yaw errors (yaw wrapped to (−π, π]).
+class CascadeErrors {
+ public:
+  CascadeErrors(const PositionLoopGains& outer, const Eigen::Vector4d& integral_limits,
+                double gravity_mps2);
+  void reset();
+  InnerLoopErrors update(const ReferenceSample& reference, const QuadrotorState& measured, double dt_s);
+  const PositionLoop& positionLoop() const { return position_loop_; }
+
+ private:
+  PositionLoop position_loop_;
+  AxisError inner_[4];
+};
+
+/// U1 from the altitude-loop output `vertical_force_n`: hover and feed-forward thrust of the
+/// nominal mass plus the loop output, divided by cos φ·cos θ so the vertical component is kept.
+double collectiveThrust(double vertical_force_n, const ReferenceSample& reference,
+                        const QuadrotorState& measured, double nominal_mass_kg, double gravity_mps2);
+
+}  // namespace limbic

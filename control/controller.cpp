@@ -1,0 +1,87 @@
+#include "control/controller.h"
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "control/belbic_controller.h"
+#include "control/pid_controller.h"
+#include "control/yaml_fields.h"
+
+namespace limbic {
+
+namespace {
+
+template <typename ControllerType, typename GainsType>
+ControllerFactory factoryOf() {
+  return [](const YAML::Node& gains, const std::string& where, const QuadrotorParams& nominal) {
+    return std::make_unique<ControllerType>(GainsType::fromYaml(gains, where), nominal);
+  };
+}
+
+/// The registry: one line per controller.
+const std::map<std::string, ControllerFactory>& registry() {
+  static const std::map<std::string, ControllerFactory> factories = {
+      {"bel", factoryOf<BelbicController, BelbicGains>()},
+      {"pid", factoryOf<PidController, PidGains>()},
+  };
+  return factories;
+}
+
+std::string joinedNames() {
+  std::string names;
+  for (const std::string& name : controllerNames()) names += (names.empty() ? "" : "|") + name;
+  return names;
+}
+
+}  // namespace
+
+std::vector<std::string> controllerNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.first);
+  return names;
+}
+
+std::unique_ptr<Controller> makeController(const std::string& name, const YAML::Node& gains,
+                                           const QuadrotorParams& nominal, const std::string& where) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) {
+    throw std::invalid_argument("unknown controller '" + name + "' (known: " + joinedNames() + ")");
+  }
+  return it->second(gains, where, nominal);
+}
+
+ControllerGains loadControllerGains(const std::string& path) {
+  ControllerGains result;
+  result.gains = yaml_fields::loadFile(path);
+  result.source = path;
+  const YAML::Node name = result.gains["controller"];
+  if (!name || !name.IsScalar()) throw std::invalid_argument(path + ": missing field 'controller'");
+  result.controller = name.as<std::string>();
+  if (registry().count(result.controller) == 0) {
+    throw std::invalid_argument(path + ": field 'controller': unknown controller '" + result.controller +
+                                "' (known: " + joinedNames() + ")");
+  }
+  return result;
+}
+
+ControllerGains defaultControllerGains(const std::string& name) {
+  if (registry().count(name) == 0) {
+    throw std::invalid_argument("unknown controller '" + name + "' (known: " + joinedNames() + ")");
+  }
+  return loadControllerGains(yaml_fields::defaultConfigPath(name + "_gains.yaml"));
+}
+
+std::unique_ptr<Controller> makeController(const ControllerGains& gains, const QuadrotorParams& nominal) {
+  return makeController(gains.controller, gains.gains, nominal, gains.source);
+}
+
+void saveControllerGains(const Controller& controller, const std::string& path) {
+  YAML::Node root = controller.gainsYaml();
+  root["controller"] = controller.name();
+  std::ofstream out(path);
+  if (!out) throw std::invalid_argument(path + ": cannot write gains file");
+  out << root << "\n";
+}
+
+}  // namespace limbic

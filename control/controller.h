@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// The low-level controller family. Every controller maps (reference, measured state) to the
+/// desired U1..U4 once per control period; the simulator turns U into rotor speeds through the
+/// saturating inverse mixer. Controllers are made by name from a registry; adding one is one
+/// file and one line in controller.cpp.
+///
+/// Gains files (control/config/*_gains.yaml) are YAML maps with `controller: <name>` and the
+/// sections that controller documents; `loadControllerGains` / `saveControllerGains` read and
+/// write them, so a tuner can refit a file in place.
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/quadrotor_model.h"
+#include "control/reference.h"
+
+namespace limbic {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Registry name ("bel", "pid").
+  virtual std::string name() const = 0;
+  /// Clears integrators and learned weights: the state of a controller that never ran.
+  virtual void reset() = 0;
+  /// Desired U1..U4 for one control period of `dt_s`. Allocation-free.
+  virtual ControlInput compute(const ReferenceSample& reference, const QuadrotorState& measured,
+                               double dt_s) = 0;
+  /// The gains in the schema the registry reads (without the `controller` key).
+  virtual YAML::Node gainsYaml() const = 0;
+  /// An independent copy, learned state included (reset() it for a fresh controller).
+  virtual std::unique_ptr<Controller> clone() const = 0;
+};
+
+/// Builds a controller from its gains section. `where` names the source in error messages.
+/// `nominal` is the model the controller designer knows (for the hover feed-forward only);
+/// the plant may differ from it.
+using ControllerFactory = std::function<std::unique_ptr<Controller>(
+    const YAML::Node& gains, const std::string& where, const QuadrotorParams& nominal)>;
+
+/// Names in the registry, sorted.
+std::vector<std::string> controllerNames();
+
+/// Throws std::invalid_argument for an unknown name or bad gains.
+std::unique_ptr<Controller> makeController(const std::string& name, const YAML::Node& gains,
+                                           const QuadrotorParams& nominal,
+                                           const std::string& where = "gains");
+
+/// Contents of one gains file.
+struct ControllerGains {
+  std::string controller;  ///< registry name
+  YAML::Node gains;        ///< the whole file; sections per controller
+  std::string source;      ///< path it was read from, for error messages
+};
+
+/// Reads a gains file; throws std::invalid_argument naming the file and field.
+ControllerGains loadControllerGains(const std::string& path);
+/// The shipped default gains of a registered controller (control/config/<name>_gains.yaml).
+ControllerGains defaultControllerGains(const std::string& name);
+/// Builds the controller a gains file describes.
+std::unique_ptr<Controller> makeController(const ControllerGains& gains, const QuadrotorParams& nominal);
+/// Writes `controller`'s gains in the schema `loadControllerGains` reads.
+void saveControllerGains(const Controller& controller, const std::string& path);
+
+}  // namespace limbic

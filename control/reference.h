@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// Reference trajectories the controllers track: a set-point, or a waypoint list flown at a given
+/// speed with a trapezoidal speed profile per leg (continuous position and velocity, bounded
+/// acceleration, rest at every waypoint so corners are flown exactly).
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace limbic {
+
+/// What the controller is asked to follow at one instant.
+struct ReferenceSample {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Zero();  ///< feed-forward
+  double yaw_rad = 0.0;
+};
+
+/// A time-parametrised reference. Immutable and thread-safe to sample.
+class Reference {
+ public:
+  virtual ~Reference() = default;
+  virtual ReferenceSample sample(double time_s) const = 0;
+  /// Time from which the reference stands still at its final point.
+  virtual double endTime_s() const = 0;
+};
+
+/// Hold one position and yaw from t = 0 (a step for a vehicle that starts elsewhere).
+class SetPointReference final : public Reference {
+ public:
+  explicit SetPointReference(const Eigen::Vector3d& position_m, double yaw_rad = 0.0);
+  ReferenceSample sample(double time_s) const override;
+  double endTime_s() const override { return 0.0; }
+
+ private:
+  ReferenceSample sample_;
+};
+
+/// Straight legs between consecutive waypoints, each flown rest-to-rest with acceleration
+/// `acceleration_mps2` up to `speed_mps` (a triangular profile on legs too short to reach it).
+/// The first waypoint is held until `start_time_s`, the last one from `endTime_s()` on.
+class WaypointReference final : public Reference {
+ public:
+  /// Throws std::invalid_argument for fewer than 2 waypoints or a non-positive speed/acceleration.
+  WaypointReference(std::vector<Eigen::Vector3d> waypoints_m, double speed_mps, double acceleration_mps2,
+                    double start_time_s = 0.0, double yaw_rad = 0.0);
+  ReferenceSample sample(double time_s) const override;
+  double endTime_s() const override { return leg_start_times_s_.back(); }
+  const std::vector<Eigen::Vector3d>& waypoints() const { return waypoints_m_; }
+
+ private:
+  /// Distance, speed and acceleration along one leg `t` seconds after its start.
+  struct LegProgress {
+    double distance_m, speed_mps, acceleration_mps2;
+  };
+  LegProgress progress(std::size_t leg, double t) const;
+  double legDuration(double length_m) const;
+
+  std::vector<Eigen::Vector3d> waypoints_m_;
+  std::vector<double> leg_start_times_s_;  ///< one more entry than legs: the last is the end time
+  double speed_mps_;
+  double acceleration_mps2_;
+  double yaw_rad_;
+};
+
+}  // namespace limbic

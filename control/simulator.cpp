@@ -1,0 +1,89 @@
+#include "control/simulator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace limbic {
+
+namespace {
+constexpr double kTwoPi = 6.28318530717958647692;
+}
+
+Wrench Disturbances::at(double time_s) const {
+  Wrench total;
+  total.force_n = wind.mean_force_n + wind.gust_amplitude_n * std::sin(kTwoPi * time_s / wind.gust_period_s);
+  for (const WrenchPulse& pulse : pulses) {
+    if (time_s >= pulse.start_s && time_s < pulse.start_s + pulse.duration_s) {
+      total.force_n += pulse.wrench.force_n;
+      total.torque_nm += pulse.wrench.torque_nm;
+    }
+  }
+  return total;
+}
+
+QuadrotorState hoverState(const QuadrotorModel& plant, const Eigen::Vector3d& position_m) {
+  QuadrotorState s;
+  s.position() = position_m;
+  s.rotorSpeeds().setConstant(plant.hoverRotorSpeed());
+  return s;
+}
+
+ClosedLoopSimulator::ClosedLoopSimulator(const QuadrotorParams& nominal, const QuadrotorParams& plant,
+                                         std::unique_ptr<Controller> controller,
+                                         const SimulationConfig& config, Disturbances disturbances)
+    : nominal_mixer_(nominal),
+      plant_(plant, config.rotor_model),
+      controller_(std::move(controller)),
+      config_(config),
+      disturbances_(std::move(disturbances)) {
+  if (!controller_) throw std::invalid_argument("simulator: no controller");
+  if (!(config.physics_rate_hz > 0.0) || !(config.control_rate_hz > 0.0)) {
+    throw std::invalid_argument("simulator: physics and control rates must be > 0");
+  }
+  const double ratio = config.physics_rate_hz / config.control_rate_hz;
+  physics_steps_per_control_ = static_cast<int>(std::lround(ratio));
+  if (physics_steps_per_control_ < 1 || std::abs(ratio - physics_steps_per_control_) > 1e-9) {
+    throw std::invalid_argument("simulator: physics rate must be an integer multiple of the control rate");
+  }
+  control_period_s_ = 1.0 / config.control_rate_hz;
+  physics_dt_s_ = control_period_s_ / physics_steps_per_control_;
+  reset(hoverState(plant_, Eigen::Vector3d::Zero()));
+}
+
+void ClosedLoopSimulator::reset(const QuadrotorState& initial) {
+  controller_->reset();
+  state_ = initial;
+  time_s_ = 0.0;
+  desired_input_.setZero();
+  rotor_speed_command_ = initial.rotorSpeeds();
+  energy_j_ = 0.0;
+  physics_steps_ = 0;
+  noise_rng_.seed(config_.seed);
+}
+
+QuadrotorState ClosedLoopSimulator::measure() {
+  const SensorNoise& noise = disturbances_.noise;
+  if (!noise.any()) return state_;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  QuadrotorState measured = state_;
+  const double std_dev[4] = {noise.position_m, noise.velocity_mps, noise.angle_rad, noise.rate_radps};
+  for (int group = 0; group < 4; ++group) {
+    for (int i = 0; i < 3; ++i) measured.x[3 * group + i] += std_dev[group] * unit(noise_rng_);
+  }
+  return measured;
+}
+
+void ClosedLoopSimulator::step(const ReferenceSample& reference) {
+  desired_input_ = controller_->compute(reference, measure(), control_period_s_);
+  rotor_speed_command_ = nominal_mixer_.inverse(desired_input_);
+  const Eigen::Vector4d rotor_command = plant_.rotorCommandFor(rotor_speed_command_);
+  const bool dc_motor = plant_.rotorModel() == RotorModel::kDcMotor;
+  for (int k = 0; k < physics_steps_per_control_; ++k) {
+    if (dc_motor) energy_j_ += plant_.motorPower(state_, rotor_command) * physics_dt_s_;
+    plant_.step(state_, rotor_command, disturbances_.at(time_s_), physics_dt_s_);
+    time_s_ += physics_dt_s_;
+  }
+  physics_steps_ += static_cast<std::uint64_t>(physics_steps_per_control_);
+}
+
+}  // namespace limbic

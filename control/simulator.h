@@ -1,0 +1,109 @@
+#pragma once
+/// \file
+/// Closed-loop simulation of one quadrotor and one controller, usable step by step (the
+/// co-design loop drives it with a moving reference) with disturbances as first-class settings.
+///
+/// One control period: the controller sees the (noisy) measured state and returns the desired
+/// U1..U4; the inverse mixer of the *nominal* model turns U into rotor speeds clamped to the
+/// rotor range; the rotor model (ESC feed-forward voltage for the DC motor) then acts for
+/// physics_rate/control_rate RK4 steps of the *plant*, which may differ from the nominal model.
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "control/controller.h"
+#include "control/quadrotor_model.h"
+#include "control/reference.h"
+
+namespace limbic {
+
+/// A force/torque held over [start_s, start_s + duration_s).
+struct WrenchPulse {
+  double start_s = 0.0;
+  double duration_s = 0.0;
+  Wrench wrench;
+};
+
+/// Wind as the force it exerts: mean + gust_amplitude·sin(2π·t/gust_period) (inertial frame).
+struct Wind {
+  Eigen::Vector3d mean_force_n = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gust_amplitude_n = Eigen::Vector3d::Zero();
+  double gust_period_s = 1.0;
+};
+
+/// Zero-mean Gaussian noise added to what the controller measures (standard deviations).
+struct SensorNoise {
+  double position_m = 0.0;
+  double velocity_mps = 0.0;
+  double angle_rad = 0.0;
+  double rate_radps = 0.0;
+  bool any() const { return position_m > 0.0 || velocity_mps > 0.0 || angle_rad > 0.0 || rate_radps > 0.0; }
+};
+
+struct Disturbances {
+  std::vector<WrenchPulse> pulses;
+  Wind wind;
+  SensorNoise noise;
+  /// Sum of the pulses active at `time_s` and the wind force.
+  Wrench at(double time_s) const;
+};
+
+struct SimulationConfig {
+  double physics_rate_hz = 1000.0;  ///< RK4 rate; an integer multiple of control_rate_hz
+  double control_rate_hz = 100.0;   ///< the seed's 100 Hz
+  RotorModel rotor_model = RotorModel::kDcMotor;
+  std::uint64_t seed = 1;  ///< sensor-noise generator
+};
+
+/// Plant state hovering at `position_m`: zero velocity and attitude, rotors at hover speed.
+QuadrotorState hoverState(const QuadrotorModel& plant, const Eigen::Vector3d& position_m);
+
+class ClosedLoopSimulator {
+ public:
+  /// Throws std::invalid_argument for rates that are not positive or not an integer ratio.
+  ClosedLoopSimulator(const QuadrotorParams& nominal, const QuadrotorParams& plant,
+                      std::unique_ptr<Controller> controller, const SimulationConfig& config,
+                      Disturbances disturbances = {});
+
+  /// Back to t = 0 at `initial`, with a fresh controller and noise generator.
+  void reset(const QuadrotorState& initial);
+  /// Advances one control period tracking `reference`.
+  void step(const ReferenceSample& reference);
+
+  double time_s() const { return time_s_; }
+  double controlPeriod_s() const { return control_period_s_; }
+  const QuadrotorState& state() const { return state_; }
+  /// U1..U4 the controller asked for in the last period (before saturation).
+  const ControlInput& desiredInput() const { return desired_input_; }
+  /// Rotor speeds commanded in the last period (after the saturating inverse mixer).
+  const Eigen::Vector4d& rotorSpeedCommand() const { return rotor_speed_command_; }
+  /// Electrical energy drawn so far [J]; 0 with the first-order rotor model.
+  double energy_j() const { return energy_j_; }
+  std::uint64_t physicsSteps() const { return physics_steps_; }
+  const QuadrotorModel& plant() const { return plant_; }
+  Controller& controller() { return *controller_; }
+
+ private:
+  QuadrotorState measure();
+
+  Mixer nominal_mixer_;
+  QuadrotorModel plant_;
+  std::unique_ptr<Controller> controller_;
+  SimulationConfig config_;
+  Disturbances disturbances_;
+  int physics_steps_per_control_ = 1;
+  double physics_dt_s_ = 0.0;
+  double control_period_s_ = 0.0;
+
+  QuadrotorState state_;
+  double time_s_ = 0.0;
+  ControlInput desired_input_ = ControlInput::Zero();
+  Eigen::Vector4d rotor_speed_command_ = Eigen::Vector4d::Zero();
+  double energy_j_ = 0.0;
+  std::uint64_t physics_steps_ = 0;
+  std::mt19937_64 noise_rng_;
+};
+
+}  // namespace limbic

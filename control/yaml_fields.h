@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// Reading validated numbers from YAML config files with one-line errors that name the file and
+/// the field. Shared by the parameter and gain loaders of limbic::control.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+namespace limbic::yaml_fields {
+
+/// Parses `path`; throws std::invalid_argument "<path>: cannot read (...)" on failure.
+YAML::Node loadFile(const std::string& path);
+
+/// The map `node[key]`; throws "<where>: missing section 'key'" if absent or not a map.
+YAML::Node section(const YAML::Node& node, const std::string& key, const std::string& where);
+
+/// A finite number at `node[key]`; throws "<where>: field 'key' ..." if missing or malformed.
+double number(const YAML::Node& node, const std::string& key, const std::string& where);
+/// As `number`, but also requires value > 0 (positive) or >= 0 (non-negative).
+double positive(const YAML::Node& node, const std::string& key, const std::string& where);
+double nonNegative(const YAML::Node& node, const std::string& key, const std::string& where);
+
+/// Absolute path of a shipped file in control/config/ (e.g. "os4_params.yaml").
+std::string defaultConfigPath(const std::string& file_name);
+
+}  // namespace limbic::yaml_fields
