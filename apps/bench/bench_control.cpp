@@ -1,0 +1,103 @@
+// Speed of the control hot paths: the BEL unit update, one controller step, the closed loop
+// (plant + BELBIC) next to a bare RK4 loop of the same plant, and the real-time factor of the
+// square scenario. Figures only; correctness lives in tests/control/.
+#include <benchmark/benchmark.h>
+
+#include "control/bel_unit.h"
+#include "control/controller.h"
+#include "control/scenario.h"
+#include "control/simulator.h"
+#include "control/yaml_fields.h"
+
+namespace {
+
+using namespace limbic;
+
+const QuadrotorParams& nominal() {
+  static const QuadrotorParams params = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
+  return params;
+}
+
+template <int N>
+void BM_BelUnitUpdate(benchmark::State& state) {
+  BelUnit<N> unit({0.05, 0.01});
+  typename BelUnit<N>::Inputs si = BelUnit<N>::Inputs::LinSpaced(0.1, 0.9);
+  double es = 0.5;
+  for (auto _ : state) {
+    const double mo = unit.step(si, es);
+    benchmark::DoNotOptimize(mo);
+    // Vary the signals so neither the compiler nor the branch predictor sees a constant.
+    si[0] = 0.5 + 0.4 * (mo - es);
+    es = 1.0 - es;
+  }
+}
+BENCHMARK_TEMPLATE(BM_BelUnitUpdate, 1);
+BENCHMARK_TEMPLATE(BM_BelUnitUpdate, 3);
+
+void BM_ControllerStep(benchmark::State& state, const std::string& name) {
+  const auto controller = makeController(defaultControllerGains(name), nominal());
+  const QuadrotorModel plant(nominal(), RotorModel::kFirstOrder);
+  QuadrotorState measured = hoverState(plant, {1.0, 0.0, 0.9});
+  ReferenceSample reference;
+  reference.position_m = {1.2, 0.1, 1.0};
+  double sign = 1.0;
+  for (auto _ : state) {
+    const ControlInput u = controller->compute(reference, measured, 0.01);
+    benchmark::DoNotOptimize(u);
+    measured.euler()[0] = 0.01 * sign;  // keep the errors moving
+    sign = -sign;
+  }
+}
+BENCHMARK_CAPTURE(BM_ControllerStep, bel, std::string("bel"));
+BENCHMARK_CAPTURE(BM_ControllerStep, pid, std::string("pid"));
+
+/// Bare RK4 of the plant (first-order rotors, hover command): the ceiling for the closed loop.
+void BM_BareRk4(benchmark::State& state) {
+  const QuadrotorModel plant(nominal(), RotorModel::kFirstOrder);
+  QuadrotorState s = hoverState(plant, {1.0, 0.0, 1.0});
+  s.bodyRates() = {0.01, -0.02, 0.005};
+  const Eigen::Vector4d command = s.rotorSpeeds();
+  const Wrench none;
+  for (auto _ : state) {
+    plant.step(s, command, none, 1e-3);
+    benchmark::DoNotOptimize(s.x.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_BareRk4);
+
+/// Plant + BELBIC at 1000/100 Hz, motor model off; items are physics steps.
+void BM_ClosedLoopBelbic(benchmark::State& state) {
+  SimulationConfig config;
+  config.rotor_model = RotorModel::kFirstOrder;
+  ClosedLoopSimulator sim(nominal(), nominal(), makeController(defaultControllerGains("bel"), nominal()), config);
+  const QuadrotorState start = hoverState(sim.plant(), {1.0, 0.0, 0.0});
+  sim.reset(start);
+  const WaypointReference reference({{1.0, 0.0, 0.0}, {1.0, 0.0, 1.0}, {6.0, 0.0, 1.0}, {6.0, 5.0, 1.0}}, 1.0, 1.0);
+  for (auto _ : state) {
+    sim.step(reference.sample(sim.time_s()));
+    if (sim.time_s() > reference.endTime_s() + 2.0) sim.reset(start);
+  }
+  state.SetItemsProcessed(state.iterations() * 10);  // 10 physics steps per control step
+}
+BENCHMARK(BM_ClosedLoopBelbic);
+
+/// Whole square scenario (DC motors, as flown by `limbic fly`), no log; real_time_factor is
+/// simulated seconds per wall-clock second.
+void BM_SquareScenario(benchmark::State& state) {
+  const Scenario square = makeScenarios("square").front();
+  const auto controller = makeController(defaultControllerGains("bel"), nominal());
+  RunOptions options;
+  options.record_log = false;
+  for (auto _ : state) {
+    const FlightResult result = runScenario(square, *controller, nominal(), options);
+    benchmark::DoNotOptimize(result.metrics.rmse_position_m);
+  }
+  state.counters["real_time_factor"] =
+      benchmark::Counter(square.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SquareScenario)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
