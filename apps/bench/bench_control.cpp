@@ -55,7 +55,7 @@ BENCHMARK_CAPTURE(BM_ControllerStep, pid, std::string("pid"));
 void BM_BareRk4(benchmark::State& state) {
   const QuadrotorModel plant(nominal(), RotorModel::kFirstOrder);
   QuadrotorState s = hoverState(plant, {1.0, 0.0, 1.0});
-  s.bodyRates() = {0.01, -0.02, 0.005};
+  s.bodyRates() = Eigen::Vector3d(0.01, -0.02, 0.005);
   const Eigen::Vector4d command = s.rotorSpeeds();
   const Wrench none;
   for (auto _ : state) {
