@@ -54,13 +54,20 @@ BENCHMARK_CAPTURE(BM_ControllerStep, pid, std::string("pid"));
 /// Bare RK4 of the plant (first-order rotors, hover command): the ceiling for the closed loop.
 void BM_BareRk4(benchmark::State& state) {
   const QuadrotorModel plant(nominal(), RotorModel::kFirstOrder);
-  QuadrotorState s = hoverState(plant, {1.0, 0.0, 1.0});
-  s.bodyRates() = Eigen::Vector3d(0.01, -0.02, 0.005);
-  const Eigen::Vector4d command = s.rotorSpeeds();
+  QuadrotorState start = hoverState(plant, {1.0, 0.0, 1.0});
+  start.bodyRates() = Eigen::Vector3d(0.01, -0.02, 0.005);
+  const Eigen::Vector4d command = start.rotorSpeeds();
   const Wrench none;
+  QuadrotorState s = start;
+  int steps_since_reset = 0;
   for (auto _ : state) {
     plant.step(s, command, none, 1e-3);
     benchmark::DoNotOptimize(s.x.data());
+    // Restart every simulated second so the angles stay in the range a flight sees.
+    if (++steps_since_reset == 1000) {
+      s = start;
+      steps_since_reset = 0;
+    }
   }
   state.SetItemsProcessed(state.iterations());
 }
