@@ -10,7 +10,7 @@
 ///                → (3,1,2): climb to 1 m, the 5 m × 5 m square at 1 m/s, the 1 m climb 1 m before
 ///                the start corner, then 2 m on along +X, ending at (3,1,2) as in figure 2.5.
 ///                Trapezoidal legs with 1 m/s² ramps, stopping at each corner; 5 s hover at the end.
-///   disturbance  square plus a 2 N·m pitch torque for 20 ms at t = 12 s (mid second leg). With
+///   disturbance  square plus a 2 N·m pitch torque for 20 ms at t = 12 s (mid +Y leg). With
 ///                OS4's rotors the largest pitch moment is about 2.2 N·m, so a much longer 2 N·m
 ///                pulse could not be rejected by any controller; the seed does not state one.
 ///   uncertainty  square with every plant parameter ×1.1 ("uncertainty+10") and ×0.9
