@@ -26,8 +26,8 @@ double RobotBody::boundingRadius() const {
 }
 
 struct CollisionChecker::BodyModel {
-  /// Radius of the sphere used to measure point-to-mesh distances (FCL has no point shape);
-  /// it is added back to every distance, so results are exact to FCL's tolerance.
+  /// Radius of the sphere with which FCL finds the triangle nearest to a point (FCL has no
+  /// point shape); the distance itself is then computed exactly on that triangle.
   static constexpr double kProbeRadius_m = 1e-6;
 
   explicit BodyModel(const RobotBody& body)
@@ -52,8 +52,9 @@ struct CollisionChecker::BodyModel {
     return result.isCollision();
   }
 
-  /// Signed distance body <-> obstacle; the body's own distance for a sphere, and for a box
-  /// when apart. A penetrating box reports centre depth minus bounding radius (a lower bound).
+  /// Signed distance body <-> obstacle; exact for a sphere, and for a box when apart. A
+  /// penetrating box reports centre depth minus bounding radius (a lower bound). The nearest
+  /// point is the obstacle point nearest to the body's centre.
   ClearanceResult clearance(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
                             const Eigen::Vector3d& p) const {
     const SurfacePoint centre = solid.nearestSurfacePoint(pose.inverse() * p, probe);
@@ -62,14 +63,13 @@ struct CollisionChecker::BodyModel {
     out.nearest_obstacle_point = pose * centre.point;
     out.distance_m = centre.signed_distance_m - bounding_radius_m;
     if (!is_sphere && centre.signed_distance_m > 0.0) {
-      fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+      // FCL's nearest points are unreliable for shape-vs-mesh pairs (0.7), so only its distance
+      // is used; the reported point stays the obstacle point nearest to the body's centre.
+      fcl::DistanceRequestd request;
       fcl::DistanceResultd result;
       const double d = fcl::distance(shape.get(), fcl::Transform3d(Eigen::Translation3d(p)),
                                      &solid.fcl(), pose, request, result);
-      if (d > 0.0) {
-        out.distance_m = d;
-        out.nearest_obstacle_point = result.nearest_points[1];
-      }
+      if (d > 0.0) out.distance_m = d;
     }
     // Away from the obstacle: from its surface towards the centre, or out of it when inside.
     const Eigen::Vector3d away = centre.signed_distance_m >= 0.0

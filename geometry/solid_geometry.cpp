@@ -153,18 +153,25 @@ SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
     surface.signed_distance_m = primitive_->signedDistance(p, surface.point);
     return surface;
   }
-  const auto& probe_sphere = static_cast<const fcl::Sphered&>(probe);
-  fcl::DistanceRequestd request(/*enable_nearest_points=*/true);
+  // FCL finds the nearest triangle; the point on it is computed here, because FCL 0.7's
+  // sphere-triangle distance reports nearest points in the wrong frames. The mesh is passed
+  // first so that DistanceResult::b1 is the triangle index.
+  fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
-  const double d = fcl::distance(&probe, fcl::Transform3d(Eigen::Translation3d(p)), fcl_.get(),
-                                 fcl::Transform3d::Identity(), request, result);
+  const double d = fcl::distance(fcl_.get(), fcl::Transform3d::Identity(), &probe,
+                                 fcl::Transform3d(Eigen::Translation3d(p)), request, result);
   if (d <= 0.0) {
     // The probe touches a triangle: p is on the surface (to within the probe radius).
     surface.point = p;
     return surface;
   }
-  const double distance_m = d + probe_sphere.radius;
-  surface.point = result.nearest_points[1];
+  if (result.b1 < 0 || result.b1 >= static_cast<int>(triangles_.triangles.size())) {
+    throw std::logic_error("SolidGeometry: FCL reported no nearest triangle");
+  }
+  const Eigen::Vector3i& t = triangles_.triangles[result.b1];
+  surface.point = closestPointOnTriangle(p, triangles_.vertices[t[0]], triangles_.vertices[t[1]],
+                                         triangles_.vertices[t[2]]);
+  const double distance_m = (p - surface.point).norm();
   surface.signed_distance_m = contains(p) ? -distance_m : distance_m;
   return surface;
 }

@@ -23,6 +23,10 @@ struct TriangleMesh {
   Eigen::AlignedBox3d boundingBox() const;
 };
 
+/// Point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, sec. 5.1.5).
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
 /// Closed box of the given half extents, centred on the origin (12 triangles).
 TriangleMesh boxMesh(const Eigen::Vector3d& half_extents_m);
 /// Polyhedron inscribed in the sphere (latitude/longitude tessellation), for plots.

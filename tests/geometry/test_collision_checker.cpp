@@ -1,0 +1,228 @@
+// CollisionChecker against analytic answers and on shipped worlds.
+#include "geometry/collision_checker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "temp_world.h"
+
+namespace limbic {
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kTol = 1e-6;
+
+/// A box primitive, a sphere primitive and a mesh cube, far enough apart that each answers
+/// on its own near its centre.
+class AnalyticWorld : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_.writeUnitCube("cube.obj");
+    world_ = World::load(dir_.write("analytic.yaml", R"(
+bounds: {min: [0, 0, 0], max: [30, 10, 10]}
+obstacles:
+  - name: box
+    box: {size: [2, 2, 2]}
+    position: [5, 5, 5]
+  - name: ball
+    sphere: {radius: 1.5}
+    position: [15, 5, 5]
+  - name: cube_mesh
+    mesh: {file: cube.obj, scale: 2}
+    position: [25, 5, 5]
+queries:
+  - {name: q, start: [10, 5, 5], goal: [20, 5, 5]}
+)"));
+    checker_ = std::make_unique<CollisionChecker>(world_, RobotBody::sphere(0.5));
+  }
+
+  testing::TempWorldDir dir_;
+  std::shared_ptr<const World> world_;
+  std::unique_ptr<CollisionChecker> checker_;
+};
+
+TEST_F(AnalyticWorld, SphereToBoxFaceEdgeAndCornerDistances) {
+  // Box [4, 6]^3. Face: 1 m from the face; edge: (1, 1) off an edge; corner: (1, 1, 1).
+  const ClearanceResult face = checker_->clearance(Vector3d(7.0, 5.0, 5.0));
+  EXPECT_NEAR(face.distance_m, 1.0 - 0.5, kTol);
+  EXPECT_TRUE(face.nearest_obstacle_point.isApprox(Vector3d(6.0, 5.0, 5.0), kTol));
+  EXPECT_TRUE(face.direction.isApprox(Vector3d::UnitX(), kTol));
+  EXPECT_NEAR(checker_->clearance(Vector3d(7.0, 7.0, 5.0)).distance_m, std::sqrt(2.0) - 0.5, kTol);
+  EXPECT_NEAR(checker_->clearance(Vector3d(7.0, 7.0, 7.0)).distance_m, std::sqrt(3.0) - 0.5, kTol);
+}
+
+TEST_F(AnalyticWorld, SphereToSphereDistance) {
+  const Vector3d p(15.0 + 2.0 * std::cos(0.3), 5.0 + 2.0 * std::sin(0.3), 5.0);
+  const ClearanceResult c = checker_->clearance(p);
+  EXPECT_NEAR(c.distance_m, 2.0 - 1.5 - 0.5, kTol);
+  EXPECT_TRUE(c.direction.isApprox(Vector3d(std::cos(0.3), std::sin(0.3), 0.0), kTol));
+  EXPECT_FALSE(checker_->pointFree(p - 1e-3 * c.direction));
+  EXPECT_TRUE(checker_->pointFree(p + 1e-3 * c.direction));
+}
+
+TEST_F(AnalyticWorld, SphereToMeshCubeMatchesTheBoxPrimitive) {
+  // The mesh cube [24, 26]^3 is the same box as the primitive, 20 m further along x.
+  for (const Vector3d& offset : {Vector3d(2, 0, 0), Vector3d(2, 2, 0), Vector3d(2, 2, 2),
+                                Vector3d(0, -1.7, 0.4)}) {
+    const double mesh_d = checker_->clearance(Vector3d(25, 5, 5) + offset).distance_m;
+    const double box_d = checker_->clearance(Vector3d(5, 5, 5) + offset).distance_m;
+    EXPECT_NEAR(mesh_d, box_d, kTol) << offset.transpose();
+  }
+}
+
+TEST_F(AnalyticWorld, PenetrationGivesNegativeDistanceAndAnOutwardDirection) {
+  // Centre 0.2 m inside the box's +x face: depth 0.2 + radius 0.5.
+  for (const Vector3d& centre : {Vector3d(5, 5, 5), Vector3d(25, 5, 5)}) {
+    const ClearanceResult c = checker_->clearance(centre + Vector3d(0.8, 0.0, 0.0));
+    EXPECT_NEAR(c.distance_m, -0.7, kTol);
+    EXPECT_TRUE(c.direction.isApprox(Vector3d::UnitX(), kTol));
+  }
+  // Outside the mesh but overlapping it: 0.3 m from the face, radius 0.5.
+  EXPECT_NEAR(checker_->clearance(Vector3d(26.3, 5, 5)).distance_m, -0.2, kTol);
+}
+
+TEST_F(AnalyticWorld, CollisionAgreesWithDistance) {
+  for (int i = 0; i < 8; ++i) {
+    const double x = 6.31 + 0.05 * i;  // the contact boundary x = 6.5 lies between samples
+    const Vector3d p(x, 5.2, 4.9);
+    EXPECT_EQ(checker_->pointFree(p), checker_->clearance(p).distance_m > 0.0) << x;
+    const Vector3d q(x + 20.0, 5.2, 4.9);
+    EXPECT_EQ(checker_->pointFree(q), checker_->clearance(q).distance_m > 0.0) << x;
+  }
+}
+
+TEST_F(AnalyticWorld, RangeLimitHidesFartherObstacles) {
+  QueryScope scope;
+  scope.max_range_m = 0.4;
+  EXPECT_FALSE(checker_->clearance(Vector3d(7.0, 5.0, 5.0), scope).found);  // 0.5 m away
+  scope.max_range_m = 0.6;
+  const ClearanceResult c = checker_->clearance(Vector3d(7.0, 5.0, 5.0), scope);
+  EXPECT_TRUE(c.found);
+  EXPECT_NEAR(c.distance_m, 0.5, kTol);
+}
+
+TEST_F(AnalyticWorld, BoxBodyDistanceAndCollision) {
+  RobotBody body = RobotBody::sphere(0.5);
+  body.box_half_extents_m = Vector3d(0.5, 0.25, 0.25);
+  const CollisionChecker box_checker(world_, body);
+  EXPECT_NEAR(box_checker.clearance(Vector3d(7.0, 5.0, 5.0)).distance_m, 0.5, 1e-5);
+  EXPECT_FALSE(box_checker.pointFree(Vector3d(6.45, 5.0, 5.0)));
+  EXPECT_TRUE(box_checker.pointFree(Vector3d(5.0, 6.3, 5.0)));  // a sphere of 0.5 would hit
+  EXPECT_FALSE(checker_->pointFree(Vector3d(5.0, 6.3, 5.0)));
+}
+
+TEST_F(AnalyticWorld, PointOutsideBoundsIsNeverFree) {
+  EXPECT_TRUE(checker_->pointFree(Vector3d(10, 5, 5)));
+  EXPECT_FALSE(checker_->pointFree(Vector3d(10, 5, -0.1)));
+  EXPECT_FALSE(checker_->segmentFree(Vector3d(10, 5, 5), Vector3d(10, 5, 11)));
+}
+
+TEST_F(AnalyticWorld, CountsEveryQuery) {
+  checker_->resetCounts();
+  checker_->pointFree(Vector3d(10, 5, 5));
+  checker_->clearance(Vector3d(10, 5, 5));
+  checker_->clearance(Vector3d(10, 5, 5));
+  checker_->segmentFree(Vector3d(10, 5, 5), Vector3d(10, 8, 5));
+  const QueryCounts counts = checker_->counts();
+  EXPECT_EQ(counts.point_checks, 1u);
+  EXPECT_EQ(counts.distance_queries, 2u);
+  EXPECT_EQ(counts.segment_checks, 1u);
+}
+
+TEST(CollisionCheckerShipped, SegmentThroughTheThinWallIsCaught) {
+  const auto world = World::load(testing::shippedWorld("window"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  const Query& q = world->query("through_window");
+  // The 0.2 m wall is thinner than the robot; endpoints are free, the straight line is not.
+  EXPECT_TRUE(checker.pointFree(q.start));
+  EXPECT_TRUE(checker.pointFree(q.goal));
+  EXPECT_FALSE(checker.segmentFree(q.start, q.goal));
+  // Through the window centre (y 6.5, z 2.9) it is free.
+  EXPECT_TRUE(checker.segmentFree(Vector3d(8, 6.5, 2.9), Vector3d(12, 6.5, 2.9)));
+  EXPECT_LE(checker.segmentResolution(), 0.15 + 1e-12);
+}
+
+TEST(CollisionCheckerShipped, PointInsideAClosedMeshIsNotFree) {
+  // Inside a city block (a 4 m cube mesh) the robot touches no triangle, yet is not free.
+  const auto world = World::load(testing::shippedWorld("city"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  const Vector3d block_centre(5, 5, 0.75);  // block_0_0: [3, 7] x [3, 7] x [0, 1.5]
+  EXPECT_FALSE(checker.pointFree(block_centre));
+  const ClearanceResult c = checker.clearance(block_centre);
+  EXPECT_NEAR(c.distance_m, -0.75 - 0.3, kTol);
+  EXPECT_TRUE(c.direction.isApprox(-Vector3d::UnitZ(), kTol) ||
+              c.direction.isApprox(Vector3d::UnitZ(), kTol));
+  EXPECT_TRUE(checker.pointFree(Vector3d(5, 5, 1.5 + 0.31)));  // just above the roof
+}
+
+TEST(CollisionCheckerShipped, CavityOfAHollowShellIsFreeButItsWallsAreNot) {
+  const auto world = World::load(testing::shippedWorld("sealed"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  EXPECT_FALSE(world->solvable());
+  const Vector3d goal = world->query("into_box").goal;
+  EXPECT_TRUE(checker.pointFree(goal));
+  EXPECT_NEAR(checker.clearance(goal).distance_m, 1.3 - 0.3, kTol);  // cavity half-width 1.3
+  EXPECT_FALSE(checker.pointFree(Vector3d(8.6, 5, 2.5)));           // inside the 0.2 m wall
+  EXPECT_FALSE(checker.segmentFree(world->query("into_box").start, goal));
+}
+
+TEST(CollisionCheckerShipped, ValidatePathReportsTheFirstViolation) {
+  const auto world = World::load(testing::shippedWorld("bugtrap"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  const Query& q = world->query("escape");
+  const Vector3d out_of_u(4, 7, 1.2), below(4, 1.5, 1.2), behind(16, 1.5, 1.2);
+  EXPECT_FALSE(checker.validatePath({q.start, out_of_u, below, behind, q.goal}));
+  const auto violation = checker.validatePath({q.start, out_of_u, q.goal});
+  ASSERT_TRUE(violation);
+  EXPECT_EQ(violation->segment, 1u);
+  EXPECT_EQ(violation->reason, PathViolation::Reason::kCollision);
+  // First contact: the U's bottom wall at x = 12, less the robot radius.
+  EXPECT_NEAR(violation->point.x(), 12.0 - 0.3, checker.segmentResolution());
+  const auto outside = checker.validatePath({q.start, Vector3d(9, 7, 6)});
+  ASSERT_TRUE(outside);
+  EXPECT_EQ(outside->reason, PathViolation::Reason::kOutOfBounds);
+}
+
+TEST(CollisionCheckerShipped, TrajectoryIsCheckedAgainstObstaclesAtTheTimeOfFlight) {
+  const auto world = World::load(testing::shippedWorld("moving"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  // The shuttle (radius 0.5) runs from (5, 1) to (5, 9) at 1 m/s: at (5, 5) when t = 4 s.
+  const Vector3d a(4.5, 5, 1.2), b(5.5, 5, 1.2);
+  const auto hit = checker.validateTrajectory({a, b}, {3.9, 4.1});
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->reason, PathViolation::Reason::kCollision);
+  EXPECT_FALSE(checker.validateTrajectory({a, b}, {0.0, 0.2}));  // shuttle still near y = 1
+  QueryScope static_only;
+  static_only.include_moving = false;
+  EXPECT_FALSE(checker.validateTrajectory({a, b}, {3.9, 4.1}, static_only));
+  EXPECT_THROW(checker.validateTrajectory({a, b}, {0.0}), std::invalid_argument);
+}
+
+TEST(CollisionCheckerShipped, TwoThreadsGetTheSameAnswers) {
+  const auto world = World::load(testing::shippedWorld("forest"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  std::vector<Vector3d> points;
+  for (int i = 0; i < 400; ++i) points.emplace_back(0.5 + 0.097 * i, 3.0 + 0.061 * i, 1.2);
+  const auto answers = [&] {
+    std::vector<double> out;
+    for (const Vector3d& p : points) {
+      out.push_back(checker.pointFree(p) ? 1.0 : 0.0);
+      out.push_back(checker.clearance(p).distance_m);
+    }
+    return out;
+  };
+  const std::vector<double> serial = answers();
+  std::vector<double> first, second;
+  std::thread t1([&] { first = answers(); });
+  std::thread t2([&] { second = answers(); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(first, serial);
+  EXPECT_EQ(second, serial);
+  EXPECT_EQ(checker.counts().point_checks, 3u * points.size());
+}
+
+}  // namespace
+}  // namespace limbic
