@@ -1,0 +1,97 @@
+#pragma once
+/// \file
+/// The BEL-based path planner of the seed's chapter 6 (Algorithm 5, eqs. 6.11-6.16).
+///
+/// Bookkeeping the seed leaves open, chosen here:
+/// - One BEL unit per axis (x, y, z), each with three sensory channels:
+///     SI_a = [ K_SI^5 · U_PF,a ,  K_SI^6 · Υ(EI)_a ,  Σ_i K_SI^i · U_i,a ]
+///   the potential field, the environment information and the control-effort channel.
+///   ES_a is the same sum with the K_ES gains (eq. 6.14). The unit's output is
+///   u_BEL,a = Σ_l (V_l − W_l) SI_l (eq. 6.15, W×SI as in Algorithm 5), and it learns so that
+///   MO → ES (eq. 6.16, Theorem 8). The step to the next waypoint is u_BEL scaled by step_m.
+/// - U_PF: attraction to the goal (saturating at unit length) plus the classic repulsion
+///   k_rep (1/d − 1/d0)/d² along the geometry service's clearance direction.
+/// - Υ(EI): the unit direction to a look-ahead point on a coarse navigation route through free
+///   space (planning/navigation_grid.h). This is what takes the planner out of U-shapes, bug
+///   traps and through windows, where U_PF alone has a local minimum.
+/// - The control-effort channel carries the low-level controller's effort U1..U4 (online
+///   co-design): a hard-working controller slows the waypoint down along its direction of travel,
+///   so the plan never runs away from the vehicle. Offline there is no controller and it is zero.
+/// Every waypoint is joined to the previous one by a checked segment, and the final path is
+/// validated as a whole before it is returned as a success.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "control/bel_unit.h"
+#include "planning/navigation_grid.h"
+#include "planning/planner.h"
+
+namespace limbic {
+
+/// Gains of eqs. 6.13-6.14 and of the planner's potential field. Weights of eq. 6.13/6.14 are
+/// index-matched with the seed: k[0..3] weigh U1..U4, k[4] U_PF, k[5] Υ(EI).
+struct BelPlannerGains {
+  std::array<double, 6> k_si{0.2, 0.2, 0.2, 0.2, 1.0, 1.0};
+  std::array<double, 6> k_es{0.2, 0.2, 0.2, 0.2, 0.3, 1.0};
+  double k_v = 0.6;  ///< amygdala learning rate (Theorem 8: |1 − K_v SI²| < 1)
+  double k_w = 0.3;  ///< orbitofrontal learning rate
+  double attractive_gain = 1.0;       ///< 1/m; attraction saturates at unit length
+  double repulsive_gain = 0.05;       ///< m
+  double influence_distance_m = 1.0;  ///< d0: obstacles farther than this do not repel
+};
+
+struct BelPlannerOptions {
+  BelPlannerGains gains;
+  double step_m = 0.5;        ///< waypoint advance per iteration at full BEL output
+  double lookahead_m = 1.5;   ///< where on the navigation route Υ(EI) points
+  std::size_t max_iterations = 20'000;
+  bool shortcut = true;       ///< drop waypoints a checked straight segment can skip
+  NavigationGridOptions grid;
+};
+
+/// Control efforts fed back by the low-level controller (online co-design), as deviations from
+/// hover: U1 − m g (N) and the moments U2..U4 (N·m).
+struct ControlEffortFeedback {
+  Eigen::Vector4d u = Eigen::Vector4d::Zero();
+};
+
+/// One BEL unit per axis over the three sensory channels; the reusable "brain" of the planner
+/// for both modes.
+class BelWaypointLearner {
+ public:
+  explicit BelWaypointLearner(const BelPlannerGains& gains);
+  /// One iteration of Algorithm 5's high level: returns u_BEL (eq. 6.15) and learns.
+  Eigen::Vector3d step(const Eigen::Vector3d& u_pf, const Eigen::Vector3d& upsilon,
+                       const Eigen::Vector3d& effort_channel);
+  /// Theorem 8 condition held at every update so far.
+  bool learningRatesStable() const;
+  void reset();
+
+ private:
+  BelPlannerGains gains_;
+  std::array<BelUnit<3>, 3> units_;
+};
+
+/// Potential field U_PF at p (attractive + repulsive, eq. 6.13's fifth term).
+Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
+                               const ClearanceResult& clearance, const BelPlannerGains& gains);
+
+class BelPlanner final : public Planner {
+ public:
+  explicit BelPlanner(BelPlannerOptions options = {});
+  static std::unique_ptr<Planner> fromParams(const PlannerParams& params);
+
+  std::string name() const override { return "bel"; }
+  PlannerParams params() const override;
+  PlanResult solve(const PlanningProblem& problem) override;
+
+  const BelPlannerOptions& options() const { return options_; }
+
+ private:
+  BelPlannerOptions options_;
+};
+
+}  // namespace limbic

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// Reading and listing planner parameters given by name as strings (`--param step=0.4`).
+
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "planning/planner.h"
+
+namespace limbic {
+
+template <typename T>
+std::string formatParam(const T& value) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return value ? "1" : "0";
+  } else {
+    std::ostringstream out;
+    out.precision(12);
+    out << value;
+    return out.str();
+  }
+}
+
+/// Parses named parameters into typed fields and rejects names nobody read, so a typo in
+/// `--param` is an error rather than a silently ignored setting.
+class ParamReader {
+ public:
+  ParamReader(std::string planner, const PlannerParams& params)
+      : planner_(std::move(planner)), params_(params) {}
+
+  template <typename T>
+  void read(const std::string& name, T& value) {
+    const auto it = params_.find(name);
+    if (it == params_.end()) return;
+    read_.insert(name);
+    std::istringstream in(it->second);
+    T parsed{};
+    if (!(in >> parsed) || !(in >> std::ws).eof())
+      throw std::invalid_argument(planner_ + ": parameter '" + name + "': cannot parse '" +
+                                  it->second + "'");
+    value = parsed;
+  }
+
+  void rejectUnread() const {
+    for (const auto& [name, value] : params_)
+      if (read_.count(name) == 0)
+        throw std::invalid_argument(planner_ + ": unknown parameter '" + name + "'");
+  }
+
+ private:
+  std::string planner_;
+  const PlannerParams& params_;
+  std::set<std::string> read_;
+};
+
+}  // namespace limbic
