@@ -6,9 +6,10 @@
 ///   U_l  = MO_l                           (eq. 2.18; U1 adds the hover feed-forward and tilt
 ///                                          compensation of the shared cascade)
 /// With one input per unit the thalamic path sees max SI = SI and learns alongside the amygdala.
-/// X/Y are reached through the attitude: the outer loop is the PID of cascade.h (run here as a
-/// PD plus acceleration feed-forward when position_xy.ki = 0), which turns X/Y errors into the
-/// desired roll and pitch that the roll/pitch BEL units track.
+/// X/Y are reached through the attitude: the outer loop is not BEL but the same PID-plus-
+/// acceleration-feed-forward loop the PID controller uses (cascade.h, its own gains here); it
+/// turns X/Y errors into the desired roll and pitch that the roll/pitch BEL units track. Its
+/// integral term holds position against a steady wind.
 ///
 /// Gains schema (control/config/bel_gains.yaml):
 ///   controller: bel

@@ -2,9 +2,9 @@
 # Per inner axis: k1..k3 weight (e, ∫e, ė) into the sensory input SI (eq. 2.16), k4..k6 into the
 # emotional signal ES (eq. 2.17); kv and kw are the amygdala and orbitofrontal learning rates.
 # Units as for the PID: ES and the model output are in N (altitude) or N·m (roll, pitch, yaw).
-# Outer loop: a PD plus acceleration feed-forward (ki = 0) giving the desired roll/pitch.
+# Outer loop (not BEL): a PID plus acceleration feed-forward giving the desired roll/pitch.
 controller: bel
-position_xy: {kp: 1.5, ki: 0.0, kd: 2.0, integral_limit_ms: 2.0, max_tilt_deg: 30}
+position_xy: {kp: 1.5, ki: 0.3, kd: 2.0, integral_limit_ms: 2.0, max_tilt_deg: 30}
 altitude: {k1: 16.0, k2: 0.5, k3: 5.0, k4: 16.0, k5: 0.5, k6: 5.0, kv: 0.002, kw: 0.001, integral_limit: 2.0}
 roll: {k1: 0.75, k2: 0.2, k3: 0.12, k4: 0.75, k5: 0.2, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}
 pitch: {k1: 0.75, k2: 0.2, k3: 0.12, k4: 0.75, k5: 0.2, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}

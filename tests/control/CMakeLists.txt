@@ -1,1 +1,13 @@
 # Tests of limbic::control; one file per concept.
+foreach(concept
+    bel_unit
+    quadrotor_model
+    mixer
+    simulator
+    config_yaml
+    takeoff
+    square_tracking
+    disturbance_rejection
+    parameter_uncertainty)
+  limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control)
+endforeach()

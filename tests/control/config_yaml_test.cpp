@@ -1,0 +1,99 @@
+// Parameter and gain files: shipped files load, bad files are rejected with a one-line message
+// naming the file and field, and saved gains read back to the same controller.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fixtures.h"
+
+namespace limbic {
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("limbic_control_test_" + name)).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+template <typename F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kParamsPath = std::string(LIMBIC_SOURCE_DIR) + "/control/config/os4_params.yaml";
+const std::string kPidPath = std::string(LIMBIC_SOURCE_DIR) + "/control/config/pid_gains.yaml";
+
+TEST(ConfigYaml, ShippedParametersAreTheOs4Set) {
+  const QuadrotorParams& p = test::os4();
+  EXPECT_DOUBLE_EQ(p.mass_kg, 0.65);
+  EXPECT_DOUBLE_EQ(p.arm_length_m, 0.23);
+  EXPECT_DOUBLE_EQ(p.drag_factor, 7.5e-7);
+  EXPECT_DOUBLE_EQ(p.thrust_factor, 3.13e-5);
+}
+
+TEST(ConfigYaml, BadParameterFilesAreRejectedNamingFileAndField) {
+  const std::string good = readFile(kParamsPath);
+  auto replaced = [&good](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string negative = writeTemp("negative.yaml", replaced("mass_kg: 0.65", "mass_kg: -0.65"));
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(negative); }).find("negative.yaml: body: field 'mass_kg'"),
+            std::string::npos);
+  const std::string word = writeTemp("word.yaml", replaced("ixx_kgm2: 7.5e-3", "ixx_kgm2: heavy"));
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(word); }).find("field 'ixx_kgm2' is not a number"), std::string::npos);
+  const std::string missing = writeTemp("missing.yaml", replaced("  resistance_ohm: 0.6", ""));
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(missing); }).find("missing field 'resistance_ohm'"), std::string::npos);
+  const std::string weak = writeTemp("weak.yaml", replaced("speed_max_radps: 390.0", "speed_max_radps: 200.0"));
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(weak); }).find("too low to hover"), std::string::npos);
+  const std::string broken = writeTemp("broken.yaml", "body: [unclosed\n");
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(broken); }).find("broken.yaml: cannot read"), std::string::npos);
+  EXPECT_NE(errorOf([] { loadQuadrotorParams("/nonexistent/params.yaml"); }).find("/nonexistent/params.yaml"),
+            std::string::npos);
+}
+
+TEST(ConfigYaml, BadGainFilesAreRejectedNamingFileAndField) {
+  const std::string unknown = writeTemp("unknown.yaml", "controller: lqr\n");
+  EXPECT_NE(errorOf([&] { loadControllerGains(unknown); }).find("unknown controller 'lqr'"), std::string::npos);
+  const std::string no_roll = writeTemp("no_roll.yaml", "controller: pid\nposition_xy: {kp: 1, ki: 0, kd: 1, "
+                                                        "integral_limit_ms: 1, max_tilt_deg: 20}\n");
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(no_roll), test::os4()); }).find("missing section 'altitude'"),
+            std::string::npos);
+  std::string text = readFile(kPidPath);
+  text.replace(text.find("max_tilt_deg: 30"), 16, "max_tilt_deg: 75");
+  const std::string tilt = writeTemp("tilt.yaml", text);
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(tilt), test::os4()); })
+                .find("tilt.yaml: position_xy: field 'max_tilt_deg' must be < 60"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { makeController("lqr", YAML::Node(), test::os4()); }).find("known: bel|pid"),
+            std::string::npos);
+}
+
+TEST(ConfigYaml, SavedGainsReadBackToTheSameController) {
+  for (const std::string& name : controllerNames()) {
+    const auto original = test::defaultController(name);
+    const std::string path = writeTemp(name + "_roundtrip.yaml", "");
+    saveControllerGains(*original, path);
+    const auto reloaded = makeController(loadControllerGains(path), test::os4());
+    EXPECT_EQ(reloaded->name(), name);
+    const Scenario square = makeScenarios("square").front();
+    EXPECT_DOUBLE_EQ(runScenario(square, *reloaded, test::os4()).metrics.rmse_position_m,
+                     runScenario(square, *original, test::os4()).metrics.rmse_position_m)
+        << name;
+  }
+}
+
+}  // namespace
+}  // namespace limbic

@@ -1,0 +1,29 @@
+// Scenario "uncertainty" (seed 2.4.4): every plant parameter ±10 %, BELBIC gains unchanged.
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+
+namespace limbic {
+namespace {
+
+TEST(ParameterUncertainty, ScenarioScalesThePlantBothWays) {
+  const std::vector<Scenario> variants = makeScenarios("uncertainty");
+  ASSERT_EQ(variants.size(), 2u);
+  EXPECT_DOUBLE_EQ(variants[0].parameter_scale, 1.1);
+  EXPECT_DOUBLE_EQ(variants[1].parameter_scale, 0.9);
+}
+
+TEST(ParameterUncertainty, BelbicStaysStableAndOnTrackWithTheWrongModel) {
+  const FlightResult nominal = test::fly("square", "bel");
+  for (int variant = 0; variant < 2; ++variant) {
+    const FlightResult off = test::fly("uncertainty", "bel", variant);
+    EXPECT_TRUE(off.metrics.stable) << off.scenario;
+    // Same bound as the nominal square (square_tracking_test.cpp), and the plant really differs.
+    EXPECT_LT(off.metrics.rmse_position_m, 0.1) << off.scenario;
+    EXPECT_NE(off.metrics.rmse_position_m, nominal.metrics.rmse_position_m) << off.scenario;
+    EXPECT_LT((off.log.back().state.position() - Eigen::Vector3d(3.0, 1.0, 2.0)).norm(), 0.02) << off.scenario;
+  }
+}
+
+}  // namespace
+}  // namespace limbic

@@ -1,0 +1,87 @@
+// Sanity of the plant (eq. 6.1-6.3): hover, free fall, and the sign of each moment.
+#include <gtest/gtest.h>
+
+#include "control/simulator.h"
+#include "fixtures.h"
+
+namespace limbic {
+namespace {
+
+constexpr double kDt = 1e-3;
+
+QuadrotorState flyOpenLoop(const QuadrotorModel& plant, QuadrotorState s, const Eigen::Vector4d& rotor_speeds,
+                           double duration_s) {
+  const Eigen::Vector4d command = plant.rotorCommandFor(rotor_speeds);
+  for (int k = 0; k < static_cast<int>(duration_s / kDt); ++k) plant.step(s, command, Wrench{}, kDt);
+  return s;
+}
+
+class QuadrotorModelTest : public ::testing::TestWithParam<RotorModel> {};
+
+TEST_P(QuadrotorModelTest, HoverAtTheComputedRotorSpeedStaysPut) {
+  const QuadrotorModel plant(test::os4(), GetParam());
+  const Eigen::Vector3d start(1.0, 2.0, 3.0);
+  const QuadrotorState s = flyOpenLoop(plant, hoverState(plant, start), Eigen::Vector4d::Constant(plant.hoverRotorSpeed()), 5.0);
+  EXPECT_LT((s.position() - start).norm(), 1e-6);
+  EXPECT_LT(s.velocity().norm(), 1e-6);
+  EXPECT_LT(s.euler().norm(), 1e-9);
+  EXPECT_NEAR(s.rotorSpeeds()[0], plant.hoverRotorSpeed(), 1e-6);
+}
+
+TEST_P(QuadrotorModelTest, ZeroThrustFallsAtG) {
+  const QuadrotorModel plant(test::os4(), GetParam());
+  QuadrotorState s;  // rotors stopped, so thrust is zero throughout
+  s = flyOpenLoop(plant, s, Eigen::Vector4d::Zero(), 1.0);
+  const double g = test::os4().gravity_mps2;
+  EXPECT_NEAR(s.velocity().z(), -g, 1e-9);
+  EXPECT_NEAR(s.position().z(), -0.5 * g, 1e-9);
+  EXPECT_NEAR(s.position().head<2>().norm(), 0.0, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(RotorModels, QuadrotorModelTest,
+                         ::testing::Values(RotorModel::kDcMotor, RotorModel::kFirstOrder));
+
+/// Body rates after 50 ms of hover thrust with `delta` added to the squared hover speeds.
+QuadrotorState afterImbalance(const Eigen::Vector4d& delta_squared) {
+  const QuadrotorModel plant(test::os4(), RotorModel::kFirstOrder);
+  const double hover_squared = plant.hoverRotorSpeed() * plant.hoverRotorSpeed();
+  const Eigen::Vector4d speeds = (Eigen::Vector4d::Constant(hover_squared) + delta_squared).cwiseSqrt();
+  QuadrotorState s = hoverState(plant, Eigen::Vector3d::Zero());
+  s.rotorSpeeds() = speeds;
+  return flyOpenLoop(plant, s, speeds, 0.05);
+}
+
+TEST(QuadrotorMomentSigns, LeftRotorsFasterRollPositiveAndPushTowardsMinusY) {
+  const QuadrotorState s = afterImbalance({1000.0, -1000.0, -1000.0, 1000.0});  // U2 > 0
+  EXPECT_GT(s.bodyRates()[0], 0.0);
+  EXPECT_GT(s.euler()[0], 0.0);
+  EXPECT_LT(s.velocity().y(), 0.0);  // eq. 2.1: Ÿ = −cψ·sφ·U1/m
+  EXPECT_NEAR(s.bodyRates()[1], 0.0, 1e-9);
+}
+
+TEST(QuadrotorMomentSigns, RearRotorsFasterPitchPositiveAndPushTowardsPlusX) {
+  const QuadrotorState s = afterImbalance({-1000.0, -1000.0, 1000.0, 1000.0});  // U3 > 0
+  EXPECT_GT(s.bodyRates()[1], 0.0);
+  EXPECT_GT(s.euler()[1], 0.0);
+  EXPECT_GT(s.velocity().x(), 0.0);  // eq. 2.1: Ẍ = cψ·sθ·cφ·U1/m
+  EXPECT_NEAR(s.bodyRates()[0], 0.0, 1e-9);
+}
+
+TEST(QuadrotorMomentSigns, EvenRotorsFasterYawPositive) {
+  const QuadrotorState s = afterImbalance({-1000.0, 1000.0, -1000.0, 1000.0});  // U4 > 0
+  EXPECT_GT(s.bodyRates()[2], 0.0);
+  EXPECT_GT(s.euler()[2], 0.0);
+  EXPECT_NEAR(s.bodyRates().head<2>().norm(), 0.0, 1e-9);
+}
+
+TEST(QuadrotorParameters, ScalingChangesEveryPhysicalParameterButNotTheLimits) {
+  const QuadrotorParams p = test::os4().scaled(1.1);
+  EXPECT_DOUBLE_EQ(p.mass_kg, 1.1 * test::os4().mass_kg);
+  EXPECT_DOUBLE_EQ(p.inertia_kgm2.z(), 1.1 * test::os4().inertia_kgm2.z());
+  EXPECT_DOUBLE_EQ(p.thrust_factor, 1.1 * test::os4().thrust_factor);
+  EXPECT_DOUBLE_EQ(p.motor_resistance_ohm, 1.1 * test::os4().motor_resistance_ohm);
+  EXPECT_DOUBLE_EQ(p.rotor_speed_max_radps, test::os4().rotor_speed_max_radps);
+}
+
+}  // namespace
+}  // namespace limbic

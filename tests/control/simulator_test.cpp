@@ -1,0 +1,53 @@
+// The closed-loop simulator: determinism, rate checks, seeded noise and wind.
+#include <gtest/gtest.h>
+
+#include "control/simulator.h"
+#include "fixtures.h"
+
+namespace limbic {
+namespace {
+
+TEST(ClosedLoopSimulator, RunsAreBitIdentical) {
+  const FlightResult a = test::fly("square", "bel");
+  const FlightResult b = test::fly("square", "bel");
+  EXPECT_EQ(a.metrics.rmse_position_m, b.metrics.rmse_position_m);
+  EXPECT_EQ(a.log.back().state.x, b.log.back().state.x);
+  EXPECT_EQ(a.metrics.sim_steps, 10u * a.log.size());  // 1000 Hz physics, 100 Hz control
+}
+
+TEST(ClosedLoopSimulator, RejectsRatesThatAreNotAnIntegerRatio) {
+  SimulationConfig config;
+  config.physics_rate_hz = 250.0;
+  config.control_rate_hz = 100.0;
+  EXPECT_THROW(ClosedLoopSimulator(test::os4(), test::os4(), test::defaultController("pid"), config),
+               std::invalid_argument);
+}
+
+TEST(ClosedLoopSimulator, SensorNoiseIsSeeded) {
+  Scenario noisy = makeScenarios("takeoff").front();
+  noisy.disturbances.noise.position_m = 0.005;
+  noisy.disturbances.noise.angle_rad = 0.002;
+  const auto controller = test::defaultController("pid");
+  RunOptions options;
+  const double first = runScenario(noisy, *controller, test::os4(), options).metrics.rmse_position_m;
+  const double again = runScenario(noisy, *controller, test::os4(), options).metrics.rmse_position_m;
+  options.simulation.seed = 2;
+  const double other_seed = runScenario(noisy, *controller, test::os4(), options).metrics.rmse_position_m;
+  EXPECT_EQ(first, again);
+  EXPECT_NE(first, other_seed);
+}
+
+TEST(ClosedLoopSimulator, ConstantWindIsRejectedByTheIntegrators) {
+  Scenario windy = makeScenarios("takeoff").front();
+  windy.duration_s = 20.0;
+  windy.disturbances.wind.mean_force_n = {0.3, -0.2, 0.0};
+  for (const std::string& name : controllerNames()) {
+    const FlightResult result = runScenario(windy, *test::defaultController(name), test::os4());
+    EXPECT_TRUE(result.metrics.stable) << name;
+    EXPECT_GT(result.metrics.max_attitude_deg, 1.0) << name;  // it had to lean into the wind
+    EXPECT_LT((result.log.back().state.position() - Eigen::Vector3d(1.0, 0.0, 1.0)).norm(), 0.05) << name;
+  }
+}
+
+}  // namespace
+}  // namespace limbic
