@@ -2,8 +2,6 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -44,12 +42,9 @@ struct CollisionChecker::BodyModel {
                 const Eigen::Vector3d& p) const {
     const Eigen::Vector3d local = pose.inverse() * p;
     if (solid.localBox().exteriorDistance(local) > bounding_radius_m) return false;
-    if (solid.contains(local)) return true;
-    fcl::CollisionRequestd request;  // one contact is enough
-    fcl::CollisionResultd result;
-    fcl::collide(shape.get(), fcl::Transform3d(Eigen::Translation3d(p)), &solid.fcl(), pose,
-                 request, result);
-    return result.isCollision();
+    return solid.contains(local) ||
+           solid.surfaceTouches(*shape, fcl::Transform3d(Eigen::Translation3d(p)), pose, local,
+                                bounding_radius_m);
   }
 
   /// Signed distance body <-> obstacle; exact for a sphere, and for a box when apart. A
@@ -57,19 +52,18 @@ struct CollisionChecker::BodyModel {
   /// point is the obstacle point nearest to the body's centre.
   ClearanceResult clearance(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
                             const Eigen::Vector3d& p) const {
-    const SurfacePoint centre = solid.nearestSurfacePoint(pose.inverse() * p, probe);
+    const Eigen::Vector3d local = pose.inverse() * p;
+    const SurfacePoint centre = solid.nearestSurfacePoint(local, probe);
     ClearanceResult out;
     out.found = true;
     out.nearest_obstacle_point = pose * centre.point;
     out.distance_m = centre.signed_distance_m - bounding_radius_m;
     if (!is_sphere && centre.signed_distance_m > 0.0) {
       // FCL's nearest points are unreliable for shape-vs-mesh pairs (0.7), so only its distance
-      // is used; the reported point stays the obstacle point nearest to the body's centre.
-      fcl::DistanceRequestd request;
-      fcl::DistanceResultd result;
-      const double d = fcl::distance(shape.get(), fcl::Transform3d(Eigen::Translation3d(p)),
-                                     &solid.fcl(), pose, request, result);
-      if (d > 0.0) out.distance_m = d;
+      // is used for a box body.
+      const std::optional<double> d = solid.surfaceDistance(
+          *shape, fcl::Transform3d(Eigen::Translation3d(p)), pose, local, bounding_radius_m);
+      if (d) out.distance_m = *d;
     }
     // Away from the obstacle: from its surface towards the centre, or out of it when inside.
     const Eigen::Vector3d away = centre.signed_distance_m >= 0.0

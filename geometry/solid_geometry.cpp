@@ -5,10 +5,12 @@
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace limbic {
 namespace {
@@ -123,19 +125,23 @@ SolidGeometry SolidGeometry::fromMeshes(const std::vector<TriangleMesh>& meshes)
   SolidGeometry solid;
   for (const TriangleMesh& mesh : meshes) {
     solid.triangles_.append(mesh);
-    for (ClosedSolid& part : closedSolids(mesh)) solid.closed_parts_.push_back(std::move(part));
+    for (ClosedSolid& closed : closedSolids(mesh)) solid.closed_parts_.push_back(std::move(closed));
+    for (TriangleMesh& part : connectedParts(mesh)) {
+      const Eigen::AlignedBox3d box = part.boundingBox();
+      solid.parts_.push_back({makeBvh(part), std::move(part), box});
+    }
   }
-  solid.fcl_ = makeBvh(solid.triangles_);
+  if (solid.parts_.empty()) throw std::invalid_argument("SolidGeometry: no triangles");
   solid.local_box_ = solid.triangles_.boundingBox();
   return solid;
 }
 
 SolidGeometry SolidGeometry::fromPrimitive(const Primitive& primitive) {
   SolidGeometry solid;
-  solid.fcl_ = makeShape(primitive);
   solid.primitive_ = primitive;
   solid.local_box_ = primitive.localBox();
   solid.triangles_ = primitive.tessellate();
+  solid.parts_.push_back({makeShape(primitive), TriangleMesh{}, solid.local_box_});
   return solid;
 }
 
@@ -146,6 +152,56 @@ bool SolidGeometry::contains(const Eigen::Vector3d& p) const {
   return insideClosedSolids(closed_parts_, p);
 }
 
+bool SolidGeometry::surfaceTouches(const fcl::CollisionGeometryd& body,
+                                   const fcl::Transform3d& body_tf, const Eigen::Isometry3d& pose,
+                                   const Eigen::Vector3d& p_local,
+                                   double bounding_radius_m) const {
+  for (const Part& part : parts_) {
+    if (part.box.exteriorDistance(p_local) > bounding_radius_m) continue;
+    fcl::CollisionRequestd request;  // one contact is enough
+    fcl::CollisionResultd result;
+    fcl::collide(&body, body_tf, part.fcl.get(), pose, request, result);
+    if (result.isCollision()) return true;
+  }
+  return false;
+}
+
+std::optional<double> SolidGeometry::surfaceDistance(const fcl::CollisionGeometryd& body,
+                                                     const fcl::Transform3d& body_tf,
+                                                     const Eigen::Isometry3d& pose,
+                                                     const Eigen::Vector3d& p_local,
+                                                     double bounding_radius_m) const {
+  double best_m = std::numeric_limits<double>::infinity();
+  for (const Part& part : parts_) {
+    // The body reaches at most bounding_radius_m from its centre: a farther box cannot win.
+    if (part.box.exteriorDistance(p_local) - bounding_radius_m >= best_m) continue;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    const double d = fcl::distance(&body, body_tf, part.fcl.get(), pose, request, result);
+    if (d <= 0.0) return std::nullopt;
+    best_m = std::min(best_m, d);
+  }
+  return best_m;
+}
+
+std::optional<Eigen::Vector3d> SolidGeometry::nearestOnPart(
+    const Part& part, const Eigen::Vector3d& p, const fcl::CollisionGeometryd& probe) const {
+  // FCL finds the nearest triangle; the point on it is computed here, because FCL 0.7's
+  // sphere-triangle distance reports nearest points in the wrong frames. The mesh is passed
+  // first so that DistanceResult::b1 is the triangle index.
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  const double d = fcl::distance(part.fcl.get(), fcl::Transform3d::Identity(), &probe,
+                                 fcl::Transform3d(Eigen::Translation3d(p)), request, result);
+  if (d <= 0.0) return std::nullopt;  // the probe touches a triangle: p is on the surface
+  if (result.b1 < 0 || result.b1 >= static_cast<int>(part.mesh.triangles.size())) {
+    throw std::logic_error("SolidGeometry: FCL reported no nearest triangle");
+  }
+  const Eigen::Vector3i& t = part.mesh.triangles[result.b1];
+  return closestPointOnTriangle(p, part.mesh.vertices[t[0]], part.mesh.vertices[t[1]],
+                                part.mesh.vertices[t[2]]);
+}
+
 SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
                                                 const fcl::CollisionGeometryd& probe) const {
   SurfacePoint surface;
@@ -153,26 +209,32 @@ SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
     surface.signed_distance_m = primitive_->signedDistance(p, surface.point);
     return surface;
   }
-  // FCL finds the nearest triangle; the point on it is computed here, because FCL 0.7's
-  // sphere-triangle distance reports nearest points in the wrong frames. The mesh is passed
-  // first so that DistanceResult::b1 is the triangle index.
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  const double d = fcl::distance(fcl_.get(), fcl::Transform3d::Identity(), &probe,
-                                 fcl::Transform3d(Eigen::Translation3d(p)), request, result);
-  if (d <= 0.0) {
-    // The probe touches a triangle: p is on the surface (to within the probe radius).
-    surface.point = p;
-    return surface;
+  // Seed with the part whose box is nearest, then visit only parts whose box could beat it.
+  std::size_t seed = 0;
+  double seed_gap_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const double gap_m = parts_[i].box.exteriorDistance(p);
+    if (gap_m < seed_gap_m) {
+      seed_gap_m = gap_m;
+      seed = i;
+    }
   }
-  if (result.b1 < 0 || result.b1 >= static_cast<int>(triangles_.triangles.size())) {
-    throw std::logic_error("SolidGeometry: FCL reported no nearest triangle");
+  double best_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k <= parts_.size(); ++k) {
+    const std::size_t i = k == 0 ? seed : k - 1;
+    if (k > 0 && (i == seed || parts_[i].box.exteriorDistance(p) >= best_m)) continue;
+    const std::optional<Eigen::Vector3d> nearest = nearestOnPart(parts_[i], p, probe);
+    if (!nearest) {
+      surface.point = p;
+      return surface;  // on the surface: distance 0
+    }
+    const double d = (p - *nearest).norm();
+    if (d < best_m) {
+      best_m = d;
+      surface.point = *nearest;
+    }
   }
-  const Eigen::Vector3i& t = triangles_.triangles[result.b1];
-  surface.point = closestPointOnTriangle(p, triangles_.vertices[t[0]], triangles_.vertices[t[1]],
-                                         triangles_.vertices[t[2]]);
-  const double distance_m = (p - surface.point).norm();
-  surface.signed_distance_m = contains(p) ? -distance_m : distance_m;
+  surface.signed_distance_m = contains(p) ? -best_m : best_m;
   return surface;
 }
 

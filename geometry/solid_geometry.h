@@ -37,32 +37,54 @@ struct SurfacePoint {
 };
 
 /// Geometry of one obstacle (or of all static meshes merged) in its own frame.
-/// Invariant: `fcl` is an fcl::BVHModel<fcl::OBBRSSd> for meshes and the matching fcl shape
-/// for primitives; `primitive` is set exactly for primitives; `triangles` is never empty.
+/// A mesh is held as one FCL BVH (fcl::BVHModel<fcl::OBBRSSd>) per edge-connected part, each
+/// with its box, so that a query near one tree of a forest runs FCL on that tree only; a
+/// primitive is one part holding the matching fcl shape. Invariant: parts_ is never empty.
 class SolidGeometry {
  public:
-  /// Meshes already in the solid's frame (pose and scale applied by the caller), merged into
-  /// one BVH. Each mesh's closed parts are oriented on their own (see closedSolids()), so one
-  /// file wound inside out does not turn another's bodies into cavities.
+  /// Meshes already in the solid's frame (pose and scale applied by the caller). Each mesh's
+  /// closed parts are oriented on their own (see closedSolids()), so one file wound inside
+  /// out does not turn another's bodies into cavities.
   static SolidGeometry fromMeshes(const std::vector<TriangleMesh>& meshes);
   static SolidGeometry fromPrimitive(const Primitive& primitive);
 
-  const fcl::CollisionGeometryd& fcl() const { return *fcl_; }
+  /// Every triangle (primitives tessellated), for plots.
   const TriangleMesh& triangles() const { return triangles_; }
   const Eigen::AlignedBox3d& localBox() const { return local_box_; }
-  bool isPrimitive() const { return primitive_.has_value(); }
 
   /// True when p (own frame) is in the interior of the solid: of a primitive, or of a closed
   /// part of a mesh. Open mesh parts have no interior.
   bool contains(const Eigen::Vector3d& p) const;
-  /// Signed distance of p (own frame) to the surface; `probe` is a tiny fcl sphere used for
-  /// point-to-mesh distance.
+  /// True when `body` at body_tf (world) touches the surface of this solid placed at `pose`.
+  /// p_local is the body centre in the solid's frame and bounding_radius_m bounds the body;
+  /// parts farther than that are skipped without calling FCL.
+  bool surfaceTouches(const fcl::CollisionGeometryd& body, const fcl::Transform3d& body_tf,
+                      const Eigen::Isometry3d& pose, const Eigen::Vector3d& p_local,
+                      double bounding_radius_m) const;
+  /// Distance between `body` and the surface when they are apart, nullopt when they touch.
+  std::optional<double> surfaceDistance(const fcl::CollisionGeometryd& body,
+                                        const fcl::Transform3d& body_tf,
+                                        const Eigen::Isometry3d& pose,
+                                        const Eigen::Vector3d& p_local,
+                                        double bounding_radius_m) const;
+  /// Signed distance of p (own frame) to the surface; `probe` is a tiny fcl sphere with which
+  /// FCL finds the nearest triangle of a mesh.
   SurfacePoint nearestSurfacePoint(const Eigen::Vector3d& p,
                                    const fcl::CollisionGeometryd& probe) const;
 
  private:
+  struct Part {
+    std::shared_ptr<fcl::CollisionGeometryd> fcl;
+    TriangleMesh mesh;  ///< the part's triangles (empty for a primitive)
+    Eigen::AlignedBox3d box;
+  };
+
   SolidGeometry() = default;
-  std::shared_ptr<fcl::CollisionGeometryd> fcl_;
+  /// Point on part `part` nearest to p, or nullopt if p is on its surface.
+  std::optional<Eigen::Vector3d> nearestOnPart(const Part& part, const Eigen::Vector3d& p,
+                                               const fcl::CollisionGeometryd& probe) const;
+
+  std::vector<Part> parts_;
   std::optional<Primitive> primitive_;
   std::vector<ClosedSolid> closed_parts_;
   TriangleMesh triangles_;

@@ -140,46 +140,60 @@ std::vector<int> weldedVertexIds(const std::vector<Eigen::Vector3d>& vertices) {
   return ids;
 }
 
-bool everyEdgeSharedTwice(const std::vector<std::array<int, 3>>& triangles) {
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& t : triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[k], b = t[(k + 1) % 3];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
-  }
-  for (const auto& [edge, count] : uses) {
-    if (count != 2) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
-std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
+std::vector<TriangleMesh> connectedParts(const TriangleMesh& mesh) {
   const std::vector<int> ids = weldedVertexIds(mesh.vertices);
   DisjointSets sets(mesh.vertices.size());
   for (const Eigen::Vector3i& t : mesh.triangles) {
     sets.unite(ids[t[0]], ids[t[1]]);
     sets.unite(ids[t[1]], ids[t[2]]);
   }
-  std::map<int, std::vector<std::size_t>> triangles_of_component;
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    triangles_of_component[sets.find(ids[mesh.triangles[i][0]])].push_back(i);
-  }
-
-  std::vector<ClosedSolid> solids;
-  for (const auto& [root, members] : triangles_of_component) {
-    std::vector<std::array<int, 3>> welded;
-    std::vector<std::array<Eigen::Vector3d, 3>> corners;
-    Eigen::AlignedBox3d box;
-    for (std::size_t i : members) {
-      const Eigen::Vector3i& t = mesh.triangles[i];
-      welded.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
-      corners.push_back({mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]});
-      for (int k = 0; k < 3; ++k) box.extend(mesh.vertices[t[k]]);
+  std::map<int, std::size_t> part_of_root;  // ordered: parts come out in a fixed order
+  std::vector<TriangleMesh> parts;
+  std::vector<std::map<int, int>> new_index;  // per part: mesh vertex -> part vertex
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const auto inserted = part_of_root.emplace(sets.find(ids[t[0]]), parts.size());
+    if (inserted.second) {
+      parts.emplace_back();
+      new_index.emplace_back();
     }
-    if (everyEdgeSharedTwice(welded)) solids.emplace_back(std::move(corners), box);
+    const std::size_t part = inserted.first->second;
+    Eigen::Vector3i local;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = new_index[part].emplace(t[k], static_cast<int>(parts[part].vertices.size()));
+      if (v.second) parts[part].vertices.push_back(mesh.vertices[t[k]]);
+      local[k] = v.first->second;
+    }
+    parts[part].triangles.push_back(local);
+  }
+  return parts;
+}
+
+bool isClosed(const TriangleMesh& mesh) {
+  const std::vector<int> ids = weldedVertexIds(mesh.vertices);
+  std::map<std::pair<int, int>, int> uses;
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = ids[t[k]], b = ids[t[(k + 1) % 3]];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  for (const auto& [edge, count] : uses) {
+    if (count != 2) return false;
+  }
+  return !mesh.empty();
+}
+
+std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
+  std::vector<ClosedSolid> solids;
+  for (const TriangleMesh& part : connectedParts(mesh)) {
+    if (!isClosed(part)) continue;
+    std::vector<std::array<Eigen::Vector3d, 3>> corners;
+    for (const Eigen::Vector3i& t : part.triangles) {
+      corners.push_back({part.vertices[t[0]], part.vertices[t[1]], part.vertices[t[2]]});
+    }
+    solids.emplace_back(std::move(corners), part.boundingBox());
   }
   double total_volume = 0.0;
   for (const ClosedSolid& s : solids) total_volume += s.signedVolume();

@@ -57,6 +57,12 @@ class ClosedSolid {
   int orientation_ = 1;
 };
 
+/// Edge-connected components of `mesh` (vertices at equal positions count as shared, so that
+/// closedness does not depend on whether the format, e.g. STL, shares vertices), in a fixed order.
+std::vector<TriangleMesh> connectedParts(const TriangleMesh& mesh);
+/// True when every edge is shared by exactly two triangles (a watertight surface).
+bool isClosed(const TriangleMesh& mesh);
+
 /// Splits `mesh` into edge-connected components and keeps those that are closed. Open parts
 /// (a single wall plane, a terrain sheet) bound no volume and are only surfaces.
 /// Each part's orientation is the sign of its volume, so an inward-facing part nested in an
