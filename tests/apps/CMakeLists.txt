@@ -1,1 +1,13 @@
 # Tests of limbic::apps; one file per concept.
+
+# `limbic world`: exit 0 on every shipped world's summary, exit 2 (bad input) on a bad world.
+add_test(NAME limbic_world_every_shipped_world_exits_0
+         COMMAND sh -c "for f in \"$1\"/*.yaml; do \"$0\" world \"$f\" > /dev/null || exit 1; done"
+                 $<TARGET_FILE:limbic> ${PROJECT_SOURCE_DIR}/worlds)
+add_test(NAME limbic_world_bad_exits_2
+         COMMAND sh -c "\"$0\" world \"$1\"; test $? -eq 2"
+                 $<TARGET_FILE:limbic> ${PROJECT_SOURCE_DIR}/tests/data/bad_world_unknown_motion.yaml)
+add_test(NAME limbic_world_bad_names_file_and_field
+         COMMAND $<TARGET_FILE:limbic> world ${PROJECT_SOURCE_DIR}/tests/data/bad_world_unknown_motion.yaml)
+set_tests_properties(limbic_world_bad_names_file_and_field PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_world_unknown_motion.yaml: moving_obstacles\\[0\\]\\.motion\\.type: unknown motion 'zigzag'")
