@@ -4,6 +4,7 @@ add_library(limbic_planning
   # --- planner family: one source per planner, one registry line each ---
   planner_registry.cpp
   ompl_planner.cpp
+  ompl_checker.cpp
   bel_planner.cpp
   navigation_grid.cpp
   path_shortcut.cpp

@@ -1,10 +1,10 @@
 #include "planning/ompl_planner.h"
 
-#include <ompl/base/MotionValidator.h>
+#include "planning/ompl_checker.h"
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -28,6 +28,11 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using ompl_bridge::CheckerMotion;
+using ompl_bridge::CheckerValidity;
+using ompl_bridge::fromEigen;
+using ompl_bridge::QueryTally;
+using ompl_bridge::toEigen;
 
 /// OMPL's process-wide state: silent console (planners never print) and a fixed global seed,
 /// set once before the first OMPL random generator exists. Per-run determinism comes from the
@@ -55,96 +60,6 @@ class SeedSequence {
 
  private:
   std::uint64_t state_;
-};
-
-/// Queries one solve made, counted here rather than read from the shared checker's counters
-/// because other threads use the same checker at the same time.
-struct QueryTally {
-  std::atomic<std::uint64_t> point_checks{0};
-  std::atomic<std::uint64_t> segment_checks{0};
-  std::atomic<std::uint64_t> distance_queries{0};
-  std::uint64_t total() const { return point_checks + segment_checks + distance_queries; }
-};
-
-Eigen::Vector3d toEigen(const ob::State* state) {
-  const double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  return {v[0], v[1], v[2]};
-}
-
-void fromEigen(const Eigen::Vector3d& p, ob::State* state) {
-  double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  v[0] = p.x();
-  v[1] = p.y();
-  v[2] = p.z();
-}
-
-/// A state is valid iff the robot body placed there is free (CollisionChecker::pointFree).
-class CheckerValidity final : public ob::StateValidityChecker {
- public:
-  CheckerValidity(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
-                  QueryTally& tally)
-      : ob::StateValidityChecker(si), checker_(checker), tally_(tally) {
-    specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
-  }
-
-  bool isValid(const ob::State* state) const override {
-    ++tally_.point_checks;
-    return checker_.pointFree(toEigen(state));
-  }
-
-  /// Distance of the robot body to the nearest obstacle; infinite when there is none.
-  double clearance(const ob::State* state) const override {
-    ++tally_.distance_queries;
-    const ClearanceResult result = checker_.clearance(toEigen(state));
-    return result.found ? result.distance_m : std::numeric_limits<double>::infinity();
-  }
-
- private:
-  const CollisionChecker& checker_;
-  QueryTally& tally_;
-};
-
-/// A motion is valid iff CollisionChecker::segmentFree holds, so OMPL planners and the BEL
-/// planner accept exactly the same segments.
-class CheckerMotion final : public ob::MotionValidator {
- public:
-  CheckerMotion(const ob::SpaceInformationPtr& si, const CollisionChecker& checker,
-                QueryTally& tally)
-      : ob::MotionValidator(si), checker_(checker), tally_(tally) {}
-
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    ++tally_.segment_checks;
-    return record(checker_.segmentFree(toEigen(s1), toEigen(s2)));
-  }
-
-  /// Walks s1 -> s2 at the checker's segment resolution; lastValid gets the last free sample.
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& lastValid) const override {
-    const Eigen::Vector3d a = toEigen(s1);
-    const Eigen::Vector3d b = toEigen(s2);
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil((b - a).norm() / checker_.segmentResolution())));
-    for (int i = 1; i <= steps; ++i) {
-      ++tally_.point_checks;
-      if (!checker_.pointFree(a + (b - a) * (static_cast<double>(i) / steps))) {
-        lastValid.second = static_cast<double>(i - 1) / steps;
-        if (lastValid.first != nullptr) {
-          fromEigen(a + (b - a) * lastValid.second, lastValid.first);
-        }
-        return record(false);
-      }
-    }
-    return record(true);
-  }
-
- private:
-  bool record(bool free) const {
-    ++(free ? valid_ : invalid_);
-    return free;
-  }
-
-  const CollisionChecker& checker_;
-  QueryTally& tally_;
 };
 
 /// Uniform sampler in R³ whose generator is seeded from the solve's seed sequence.
@@ -209,7 +124,13 @@ void applyOmplParams(ob::Planner& planner, const PlannerParams& params) {
       throw std::invalid_argument("planner " + planner.getName() + ": unknown parameter '" +
                                   key + "'");
     }
-    if (!planner.params().setParam(key, value)) {
+    bool accepted = false;
+    try {
+      accepted = planner.params().setParam(key, value);
+    } catch (const std::exception&) {  // OMPL throws when the text does not convert
+      accepted = false;
+    }
+    if (!accepted) {
       throw std::invalid_argument("planner " + planner.getName() + ": bad value '" + value +
                                   "' for parameter '" + key + "'");
     }

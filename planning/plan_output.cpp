@@ -1,7 +1,11 @@
 #include "planning/plan_output.h"
 
+#include "geometry/collision_checker.h"
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -16,12 +20,26 @@ std::ofstream openForWriting(const std::string& file) {
   return out;
 }
 
-void writeBoxRow(std::ostream& out, const std::string& world, const std::string& kind,
-                 const std::string& name, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  out << world << ',' << kind << ',' << name;
-  for (int i = 0; i < 3; ++i) out << ',' << min[i];
-  for (int i = 0; i < 3; ++i) out << ',' << max[i];
-  out << '\n';
+/// Writes the occupied cells of one view; `point(u, v)` maps view coordinates to the world.
+template <typename ToPoint>
+void writeSliceView(std::ostream& out, const CollisionChecker& probe, const std::string& prefix,
+                    const char* view, double u_min, double u_max, double v_min, double v_max,
+                    const ToPoint& point) {
+  const double cell_m = std::max(u_max - u_min, v_max - v_min) / kPlotSliceCells;
+  const int nu = std::max(1, static_cast<int>(std::round((u_max - u_min) / cell_m)));
+  const int nv = std::max(1, static_cast<int>(std::round((v_max - v_min) / cell_m)));
+  const auto row = [&](const std::string& cell) {
+    out << prefix << ',' << view << ',' << u_min << ',' << u_max << ',' << v_min << ',' << v_max
+        << ',' << cell_m << ',' << cell << '\n';
+  };
+  row(",");  // the view's extent, even when no cell is occupied
+  for (int i = 0; i < nu; ++i) {
+    for (int j = 0; j < nv; ++j) {
+      const double u = u_min + (i + 0.5) * cell_m;
+      const double v = v_min + (j + 0.5) * cell_m;
+      if (!probe.pointFree(point(u, v))) row(std::to_string(u) + "," + std::to_string(v));
+    }
+  }
 }
 
 }  // namespace
@@ -43,20 +61,19 @@ void writePathCsv(const std::string& file, const Path& path) {
   for (const Eigen::Vector3d& p : path) out << p.x() << ',' << p.y() << ',' << p.z() << '\n';
 }
 
-void writeObstacleBoxesCsv(const std::string& file, const std::vector<const World*>& worlds) {
+void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice>& slices) {
+  constexpr double kProbeRadius_m = 0.01;
   std::ofstream out = openForWriting(file);
-  out << "world,kind,name,min_x,min_y,min_z,max_x,max_y,max_z\n";
-  for (const World* world : worlds) {
-    writeBoxRow(out, world->name(), "bounds", "bounds", world->bounds().min,
-                world->bounds().max);
-    for (const ObstacleInfo& obstacle : world->staticObstacles()) {
-      writeBoxRow(out, world->name(), "static", obstacle.name, obstacle.world_aabb.min(),
-                  obstacle.world_aabb.max());
-    }
-    for (const ObstacleInfo& obstacle : world->movingObstacles()) {
-      writeBoxRow(out, world->name(), "moving", obstacle.name, obstacle.world_aabb.min(),
-                  obstacle.world_aabb.max());
-    }
+  out << "world,query,view,u_min,u_max,v_min,v_max,cell_m,u,v\n";
+  for (const PlotSlice& slice : slices) {
+    const CollisionChecker probe(slice.world, RobotBody::sphere(kProbeRadius_m));
+    const Bounds& b = slice.world->bounds();
+    const std::string prefix = slice.world->name() + "," + slice.query;
+    const Eigen::Vector3d& at = slice.through;
+    writeSliceView(out, probe, prefix, "top", b.min.x(), b.max.x(), b.min.y(), b.max.y(),
+                   [&at](double x, double y) { return Eigen::Vector3d(x, y, at.z()); });
+    writeSliceView(out, probe, prefix, "side", b.min.x(), b.max.x(), b.min.z(), b.max.z(),
+                   [&at](double x, double z) { return Eigen::Vector3d(x, at.y(), z); });
   }
 }
 

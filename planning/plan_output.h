@@ -3,6 +3,7 @@
 /// Files every planning command writes, the same for every planner: the path as CSV, the
 /// world's obstacle boxes for plots, and the per-plan summary.json.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,21 @@ void prepareOutputDir(const std::string& dir);
 /// x,y,z per waypoint, with a header line.
 void writePathCsv(const std::string& file, const Path& path);
 
-/// world,kind,name,min_x,min_y,min_z,max_x,max_y,max_z: one `bounds` row per world, then one
-/// row per static obstacle and per moving obstacle (its box at t = 0). Plots draw these boxes.
-void writeObstacleBoxesCsv(const std::string& file, const std::vector<const World*>& worlds);
+/// Where a plot cuts through a world: the top view (x, y) at through.z and the side view
+/// (x, z) at through.y, usually a query's start.
+struct PlotSlice {
+  std::shared_ptr<const World> world;
+  std::string query;
+  Eigen::Vector3d through = Eigen::Vector3d::Zero();
+};
+
+/// Obstacle cross-sections for the path plots (seed figs. 6.5/6.6), one row per occupied cell:
+/// world,query,view,u_min,u_max,v_min,v_max,cell_m,u,v with view "top" (u = x, v = y) or
+/// "side" (u = x, v = z); each view starts with a row whose u and v are empty. A cell is occupied when a 1 cm probe sphere at its centre collides,
+/// so meshes show their true outline rather than a bounding box; the longer side of each view
+/// has kPlotSliceCells cells.
+inline constexpr int kPlotSliceCells = 200;
+void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice>& slices);
 
 /// What summary.json holds; the same keys for every planner.
 struct PlanSummary {

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/collision_checker.h"
@@ -69,5 +70,9 @@ class Planner {
 /// (planner_registry.cpp); unknown names or parameters throw std::invalid_argument.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& params = {});
 std::vector<std::string> plannerNames();
+
+/// Splits a command-line assignment "key=value" (value may contain '='); throws
+/// std::invalid_argument quoting it when there is no '=' or the key is empty.
+std::pair<std::string, std::string> parseParamAssignment(const std::string& assignment);
 
 }  // namespace limbic

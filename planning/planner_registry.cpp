@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "planning/bel_planner.h"
 #include "planning/ompl_planner.h"
 #include "planning/planner.h"
 
@@ -23,6 +24,7 @@ RegistryEntry omplEntry(const std::string& name, OmplAlgorithm algorithm) {
 /// Registration order is the order of plannerNames(); the first entry is the default planner.
 const std::vector<RegistryEntry>& registry() {
   static const std::vector<RegistryEntry> entries = {
+      {"bel", &BelPlanner::fromParams},
       omplEntry("rrt", OmplAlgorithm::kRrt),
       omplEntry("rrtconnect", OmplAlgorithm::kRrtConnect),
       omplEntry("rrtstar", OmplAlgorithm::kRrtStar),
@@ -66,6 +68,14 @@ std::vector<std::string> plannerNames() {
   std::vector<std::string> names;
   for (const auto& entry : registry()) names.push_back(entry.name);
   return names;
+}
+
+std::pair<std::string, std::string> parseParamAssignment(const std::string& assignment) {
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw std::invalid_argument("--param expects key=value, got '" + assignment + "'");
+  }
+  return {assignment.substr(0, equals), assignment.substr(equals + 1)};
 }
 
 }  // namespace limbic

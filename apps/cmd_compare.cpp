@@ -1,0 +1,144 @@
+// `limbic compare WORLD...`: every planner on every query, N seeded runs each; a table on
+// stdout, CSV/JSON summaries, OMPL benchmark logs and plots in --out.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "apps/plotting.h"
+#include "planning/compare.h"
+#include "planning/plan_output.h"
+#include "planning/planner.h"
+
+namespace limbic::app {
+namespace {
+
+struct CompareOptions {
+  CompareConfig config;
+  std::vector<std::string> params;  ///< "planner.key=value"
+  std::string out_dir = "results/compare";
+};
+
+/// "--param rrt.range=2" sets range=2 for planner rrt.
+void addPlannerParams(CompareConfig& config, const std::vector<std::string>& assignments) {
+  for (const std::string& assignment : assignments) {
+    const auto [qualified_key, value] = parseParamAssignment(assignment);
+    const auto dot = qualified_key.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == qualified_key.size()) {
+      throw std::invalid_argument("--param expects planner.key=value, got '" + assignment + "'");
+    }
+    config.planner_params[qualified_key.substr(0, dot)][qualified_key.substr(dot + 1)] = value;
+  }
+}
+
+/// "1.23 [1.10, 1.40]": median and inter-quartile range; "-" without samples.
+std::string formatQuartiles(const Quartiles& q, int precision) {
+  if (q.samples == 0) return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(precision) << q.median << " [" << q.q1 << ", " << q.q3
+      << "]";
+  return out.str();
+}
+
+std::string formatMedian(const Quartiles& q, int precision) {
+  if (q.samples == 0) return "-";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(precision) << q.median;
+  return out.str();
+}
+
+void printTable(const CompareResults& results) {
+  std::cout << std::left << std::setw(28) << "world/query" << std::setw(16) << "planner"
+            << std::setw(9) << "success" << std::setw(26) << "time_s median [IQR]"
+            << std::setw(26) << "length_m median [IQR]" << std::setw(14) << "clearance_m"
+            << std::setw(12) << "turning_rad" << "checks\n";
+  for (const CaseSummary& s : results.summaries) {
+    const CompareCase& c = results.cases[s.case_index];
+    std::ostringstream success;
+    success << s.successes << "/" << s.runs;
+    std::cout << std::setw(28) << (c.world + "/" + c.query) << std::setw(16) << c.planner
+              << std::setw(9) << success.str() << std::setw(26)
+              << formatQuartiles(s.planning_time_s, 4) << std::setw(26)
+              << formatQuartiles(s.length_m, 2) << std::setw(14)
+              << formatMedian(s.min_clearance_m, 3) << std::setw(12)
+              << formatMedian(s.smoothness_rad, 2)
+              << formatMedian(s.collision_checks, 0) << '\n';
+  }
+  std::cout << std::setprecision(2) << "wall time " << results.wall_time_s << " s with "
+            << results.config.jobs << " job(s)\n";
+}
+
+/// A progress line that rewrites itself; only when stderr is a terminal.
+CompareProgress terminalProgress() {
+  if (!isatty(STDERR_FILENO)) return {};
+  return [](std::size_t finished, std::size_t total) {
+    std::cerr << "\rcompare: " << finished << "/" << total << " runs"
+              << (finished == total ? "\n" : "") << std::flush;
+  };
+}
+
+void writeOutputs(const CompareResults& results, const std::string& dir) {
+  writeCompareCsv(results, dir + "/compare.csv");
+  writeCompareJson(results, dir + "/compare.json");
+  writeRunsCsv(results, dir + "/runs.csv");
+  writeCompareLogs(results, dir);
+  writeComparePaths(results, dir + "/paths.csv");
+  std::vector<PlotSlice> slices;
+  for (const auto& world : results.worlds) {
+    for (const Query& query : world->queries()) slices.push_back({world, query.name, query.start});
+  }
+  writeObstacleSlicesCsv(dir + "/obstacles.csv", slices);
+}
+
+int runCompare(const CompareOptions& options) {
+  CompareConfig config = options.config;
+  addPlannerParams(config, options.params);
+  const CompareStudy study(config);  // every input check happens here, before any run
+  prepareOutputDir(options.out_dir);
+  const CompareResults results = study.run(terminalProgress());
+  writeOutputs(results, options.out_dir);
+  printTable(results);
+  const std::string& dir = options.out_dir;
+  std::cout << "wrote " << dir << "/compare.csv, compare.json, runs.csv, paths.csv, *.log\n";
+  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
+                                  dir + "/paths.csv", "--out-dir", dir});
+  runPlotScript("plot_compare.py", {"--runs", dir + "/runs.csv", "--out-dir", dir});
+  return kExitOk;
+}
+
+}  // namespace
+
+void addCompareCommand(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<CompareOptions>();
+  CompareConfig& config = options->config;
+  config.planners = plannerNames();
+  CLI::App* cmd =
+      root.add_subcommand("compare", "Run several planners on every query of several worlds");
+  cmd->add_option("worlds", config.world_files, "World YAML files")->required();
+  cmd->add_option("--planners", config.planners, "Comma-separated planner names")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--param", options->params,
+                  "Planner parameter planner.key=value (repeatable), e.g. rrt.range=2");
+  cmd->add_option("--runs", config.runs, "Runs per planner and query")->capture_default_str();
+  cmd->add_option("--time-limit", config.time_limit_s, "Time limit per run, s")
+      ->capture_default_str();
+  cmd->add_option("--goal-tolerance", config.goal_tolerance_m, "Goal tolerance, m")
+      ->capture_default_str();
+  cmd->add_option("--seed", config.seed, "Seed of run 0; run r uses seed + r")
+      ->capture_default_str();
+  cmd->add_option("--jobs", config.jobs, "Worker threads")->capture_default_str();
+  cmd->add_flag("--simplify", config.simplify, "Simplify paths of planners that can");
+  cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
+  cmd->callback([options, &exit_code] { exit_code = runCompare(*options); });
+}
+
+}  // namespace limbic::app

@@ -1,0 +1,145 @@
+// `limbic plan WORLD`: one planner, one query; writes path.csv, summary.json and a plot.
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "apps/plotting.h"
+#include "geometry/collision_checker.h"
+#include "geometry/world.h"
+#include "planning/ompl_planner.h"
+#include "planning/path_metrics.h"
+#include "planning/plan_output.h"
+#include "planning/planner.h"
+
+namespace limbic::app {
+namespace {
+
+struct PlanOptions {
+  std::string world_file;
+  std::string query;
+  std::vector<double> start;
+  std::vector<double> goal;
+  std::string planner = plannerNames().front();  // the registry's first entry is the default
+  std::vector<std::string> params;
+  double time_limit_s = 5.0;
+  double goal_tolerance_m = 0.05;
+  std::uint64_t seed = 1;
+  std::optional<double> radius_m;
+  bool simplify = false;
+  std::string out_dir = "results/plan";
+};
+
+Eigen::Vector3d toPoint(const std::vector<double>& xyz, const char* flag) {
+  if (xyz.size() != 3) throw std::invalid_argument(std::string(flag) + " expects x,y,z");
+  return {xyz[0], xyz[1], xyz[2]};
+}
+
+/// The query named by --query, or the one given by --start/--goal, or the world's first.
+Query selectQuery(const World& world, const PlanOptions& options) {
+  const bool has_points = !options.start.empty() || !options.goal.empty();
+  if (has_points && !options.query.empty()) {
+    throw std::invalid_argument("give either --query or --start/--goal, not both");
+  }
+  if (has_points) {
+    if (options.start.empty() || options.goal.empty()) {
+      throw std::invalid_argument("--start and --goal go together");
+    }
+    Query query;
+    query.name = "custom";
+    query.start = toPoint(options.start, "--start");
+    query.goal = toPoint(options.goal, "--goal");
+    return query;
+  }
+  if (!options.query.empty()) return world.query(options.query);
+  if (world.queries().empty()) {
+    throw std::invalid_argument("world " + world.sourcePath() +
+                                " has no queries; give --start and --goal");
+  }
+  return world.queries().front();
+}
+
+PlannerParams plannerParams(const PlanOptions& options) {
+  PlannerParams params;
+  for (const std::string& assignment : options.params) params.insert(parseParamAssignment(assignment));
+  if (options.simplify) {
+    if (!makePlanner(options.planner, params)->params().count(kSimplifyParam)) {
+      throw std::invalid_argument("--simplify: planner " + options.planner +
+                                  " has no path simplification");
+    }
+    params[kSimplifyParam] = "1";
+  }
+  return params;
+}
+
+void printSummary(const PlanSummary& s, const std::string& out_dir) {
+  std::cout << std::fixed << std::setprecision(3) << s.planner << " on " << s.world << "/"
+            << s.query << ": " << toString(s.result.status) << " in "
+            << s.result.stats.planning_time_s << " s, length " << s.metrics.length_m
+            << " m, " << s.metrics.waypoints << " waypoints, min clearance "
+            << s.metrics.min_clearance_m << " m, turning " << s.metrics.smoothness_rad
+            << " rad, " << s.result.stats.collision_checks << " collision checks\n"
+            << "wrote " << out_dir << "/path.csv, " << out_dir << "/summary.json\n";
+}
+
+int runPlan(const PlanOptions& options) {
+  const std::shared_ptr<const World> world = World::load(options.world_file);
+  const Query query = selectQuery(*world, options);
+  const double radius_m =
+      options.radius_m.value_or(query.robot_radius_m.value_or(world->defaultRobotRadius()));
+  const PlannerParams params = plannerParams(options);
+  std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
+  prepareOutputDir(options.out_dir);
+
+  PlanningProblem problem;
+  problem.checker = std::make_shared<CollisionChecker>(world, RobotBody::sphere(radius_m));
+  problem.start = query.start;
+  problem.goal = query.goal;
+  problem.goal_tolerance_m = options.goal_tolerance_m;
+  problem.time_limit_s = options.time_limit_s;
+  problem.seed = options.seed;
+
+  PlanSummary summary{world->name(), query.name, planner->name(), planner->params(),
+                      planner->solve(problem), {}};
+  summary.metrics = measurePath(*problem.checker, summary.result.path);
+
+  const std::string& dir = options.out_dir;
+  writePathCsv(dir + "/path.csv", summary.result.path);
+  writePlanSummaryJson(dir + "/summary.json", summary);
+  writeObstacleSlicesCsv(dir + "/obstacles.csv", {{world, query.name, query.start}});
+  printSummary(summary, dir);
+  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
+                                  dir + "/path.csv", "--world", world->name(), "--query",
+                                  query.name, "--planner", planner->name(), "--out-dir", dir});
+  return summary.result.success() ? kExitOk : kExitTaskFailed;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* cmd = root.add_subcommand("plan", "Plan a path in a world with one planner");
+  cmd->add_option("world", options->world_file, "World YAML file")->required();
+  cmd->add_option("--query", options->query, "Named query of the world (default: the first)");
+  cmd->add_option("--start", options->start, "Start x,y,z instead of a query")->delimiter(',');
+  cmd->add_option("--goal", options->goal, "Goal x,y,z instead of a query")->delimiter(',');
+  std::string names;
+  for (const std::string& name : plannerNames()) names += (names.empty() ? "" : ", ") + name;
+  cmd->add_option("--planner", options->planner, "Planner: " + names)->capture_default_str();
+  cmd->add_option("--param", options->params, "Planner parameter key=value (repeatable)");
+  cmd->add_option("--time-limit", options->time_limit_s, "Planning time limit, s")
+      ->capture_default_str();
+  cmd->add_option("--goal-tolerance", options->goal_tolerance_m, "Goal tolerance, m")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--radius", options->radius_m, "Robot sphere radius, m (default: the world's)");
+  cmd->add_flag("--simplify", options->simplify, "Simplify the path (OMPL planners)");
+  cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
+  cmd->callback([options, &exit_code] { exit_code = runPlan(*options); });
+}
+
+}  // namespace limbic::app

@@ -1,0 +1,36 @@
+#pragma once
+// Shipped worlds and problems for the OMPL, compare and regress tests.
+#include <memory>
+#include <string>
+
+#include "geometry/collision_checker.h"
+#include "geometry/world.h"
+#include "planning/planner.h"
+
+namespace limbic::testing_fixtures {
+
+inline std::string worldPath(const std::string& name) {
+  return std::string(LIMBIC_SOURCE_DIR) + "/worlds/" + name + ".yaml";
+}
+
+inline std::shared_ptr<const World> loadWorld(const std::string& name) {
+  return World::load(worldPath(name));
+}
+
+/// The world's first query (or the named one) with the world's robot and a budget that is never
+/// an assertion on speed.
+inline PlanningProblem problemFor(const std::shared_ptr<const World>& world,
+                                  const std::string& query_name = "", double time_limit_s = 2.0,
+                                  std::uint64_t seed = 1) {
+  const Query& query = query_name.empty() ? world->queries().front() : world->query(query_name);
+  PlanningProblem problem;
+  problem.checker = std::make_shared<CollisionChecker>(
+      world, RobotBody::sphere(query.robot_radius_m.value_or(world->defaultRobotRadius())));
+  problem.start = query.start;
+  problem.goal = query.goal;
+  problem.time_limit_s = time_limit_s;
+  problem.seed = seed;
+  return problem;
+}
+
+}  // namespace limbic::testing_fixtures
