@@ -13,7 +13,8 @@ namespace {
 int runRegress(const RegressOptions& options) {
   const RegressReport report = runRegression(options);
   for (const RegressCaseResult& c : report.cases) {
-    std::cout << std::left << std::setw(6) << (c.passed ? "ok" : "FAIL") << std::setw(34)
+    const char* verdict = options.update ? "set" : c.passed ? "ok" : "FAIL";
+    std::cout << std::left << std::setw(6) << verdict << std::setw(34)
               << (c.world + "/" + c.query + "/" + c.planner) << std::right << std::fixed
               << std::setprecision(2) << " success " << c.success_rate << ", median length "
               << c.median_length_m << " m (stored " << c.expected_length_m << " m, tolerance "
