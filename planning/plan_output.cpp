@@ -22,10 +22,13 @@ std::ofstream openForWriting(const std::string& file) {
 
 /// Writes the occupied cells of one view; `point(u, v)` maps view coordinates to the world.
 template <typename ToPoint>
-void writeSliceView(std::ostream& out, const CollisionChecker& probe, const std::string& prefix,
-                    const char* view, double u_min, double u_max, double v_min, double v_max,
-                    const ToPoint& point) {
+void writeSliceView(std::ostream& out, const std::shared_ptr<const World>& world,
+                    const std::string& prefix, const char* view, double u_min, double u_max,
+                    double v_min, double v_max, const ToPoint& point) {
   const double cell_m = std::max(u_max - u_min, v_max - v_min) / kPlotSliceCells;
+  // A probe of half a cell marks every cell an obstacle reaches into, so walls thinner than a
+  // cell still show.
+  const CollisionChecker probe(world, RobotBody::sphere(0.5 * cell_m));
   const int nu = std::max(1, static_cast<int>(std::round((u_max - u_min) / cell_m)));
   const int nv = std::max(1, static_cast<int>(std::round((v_max - v_min) / cell_m)));
   const auto row = [&](const std::string& cell) {
@@ -62,17 +65,15 @@ void writePathCsv(const std::string& file, const Path& path) {
 }
 
 void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice>& slices) {
-  constexpr double kProbeRadius_m = 0.01;
   std::ofstream out = openForWriting(file);
   out << "world,query,view,u_min,u_max,v_min,v_max,cell_m,u,v\n";
   for (const PlotSlice& slice : slices) {
-    const CollisionChecker probe(slice.world, RobotBody::sphere(kProbeRadius_m));
     const Bounds& b = slice.world->bounds();
     const std::string prefix = slice.world->name() + "," + slice.query;
     const Eigen::Vector3d& at = slice.through;
-    writeSliceView(out, probe, prefix, "top", b.min.x(), b.max.x(), b.min.y(), b.max.y(),
+    writeSliceView(out, slice.world, prefix, "top", b.min.x(), b.max.x(), b.min.y(), b.max.y(),
                    [&at](double x, double y) { return Eigen::Vector3d(x, y, at.z()); });
-    writeSliceView(out, probe, prefix, "side", b.min.x(), b.max.x(), b.min.z(), b.max.z(),
+    writeSliceView(out, slice.world, prefix, "side", b.min.x(), b.max.x(), b.min.z(), b.max.z(),
                    [&at](double x, double z) { return Eigen::Vector3d(x, at.y(), z); });
   }
 }

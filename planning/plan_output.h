@@ -29,9 +29,10 @@ struct PlotSlice {
 
 /// Obstacle cross-sections for the path plots (seed figs. 6.5/6.6), one row per occupied cell:
 /// world,query,view,u_min,u_max,v_min,v_max,cell_m,u,v with view "top" (u = x, v = y) or
-/// "side" (u = x, v = z); each view starts with a row whose u and v are empty. A cell is occupied when a 1 cm probe sphere at its centre collides,
-/// so meshes show their true outline rather than a bounding box; the longer side of each view
-/// has kPlotSliceCells cells.
+/// "side" (u = x, v = z); each view starts with a row whose u and v are empty. A cell is
+/// occupied when a probe sphere of half a cell at its centre collides, so meshes show their
+/// outline (grown by at most half a cell) rather than a bounding box; the longer side of each
+/// view has kPlotSliceCells cells.
 inline constexpr int kPlotSliceCells = 200;
 void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice>& slices);
 

@@ -78,14 +78,14 @@ def plot_group(world, query, views, planners, out_dir):
                             gridspec_kw={"height_ratios": [3, 1.4]})
     for c, (planner, path) in enumerate(columns):
         draw_view(axs[0][c], views["top"], path, (0, 1))
-        axs[0][c].set_title(planner)
+        axs[0][c].set_title("%s (top, z = start)" % planner, fontsize=10)
         axs[0][c].set_xlabel("x [m]")
         axs[0][c].set_ylabel("y [m]")
         draw_view(axs[1][c], views["side"], path, (0, 2))
+        axs[1][c].set_title("side, y = start", fontsize=9)
         axs[1][c].set_xlabel("x [m]")
         axs[1][c].set_ylabel("z [m]")
-    fig.suptitle("%s / %s (top: slice at start height; side: slice through start)" % (world, query),
-                 fontsize=9)
+    fig.suptitle("%s / %s" % (world, query))
     fig.tight_layout()
     name = re.sub(r"[^A-Za-z0-9-]", "_", "%s_%s" % (world, query))
     fig.savefig("%s/paths_%s.png" % (out_dir, name), dpi=110)
