@@ -64,7 +64,6 @@ class CollisionChecker {
   CollisionChecker(std::shared_ptr<const World> world, RobotBody body);
 
   const World& world() const { return *world_; }
-  const std::shared_ptr<const World>& sharedWorld() const { return world_; }
   const RobotBody& body() const { return body_; }
 
   bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;

@@ -186,6 +186,19 @@ std::optional<double> SolidGeometry::surfaceDistance(const fcl::CollisionGeometr
 
 std::optional<Eigen::Vector3d> SolidGeometry::nearestOnPart(
     const Part& part, const Eigen::Vector3d& p, const fcl::CollisionGeometryd& probe) const {
+  const TriangleMesh& mesh = part.mesh;
+  const auto pointOn = [&mesh, &p](int triangle) {
+    const Eigen::Vector3i& t = mesh.triangles[triangle];
+    return closestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  };
+  if (mesh.triangles.size() <= kScanMaxTriangles) {
+    Eigen::Vector3d best = pointOn(0);
+    for (int i = 1; i < static_cast<int>(mesh.triangles.size()); ++i) {
+      const Eigen::Vector3d candidate = pointOn(i);
+      if ((p - candidate).squaredNorm() < (p - best).squaredNorm()) best = candidate;
+    }
+    return best;
+  }
   // FCL finds the nearest triangle; the point on it is computed here, because FCL 0.7's
   // sphere-triangle distance reports nearest points in the wrong frames. The mesh is passed
   // first so that DistanceResult::b1 is the triangle index.
@@ -194,12 +207,10 @@ std::optional<Eigen::Vector3d> SolidGeometry::nearestOnPart(
   const double d = fcl::distance(part.fcl.get(), fcl::Transform3d::Identity(), &probe,
                                  fcl::Transform3d(Eigen::Translation3d(p)), request, result);
   if (d <= 0.0) return std::nullopt;  // the probe touches a triangle: p is on the surface
-  if (result.b1 < 0 || result.b1 >= static_cast<int>(part.mesh.triangles.size())) {
+  if (result.b1 < 0 || result.b1 >= static_cast<int>(mesh.triangles.size())) {
     throw std::logic_error("SolidGeometry: FCL reported no nearest triangle");
   }
-  const Eigen::Vector3i& t = part.mesh.triangles[result.b1];
-  return closestPointOnTriangle(p, part.mesh.vertices[t[0]], part.mesh.vertices[t[1]],
-                                part.mesh.vertices[t[2]]);
+  return pointOn(result.b1);
 }
 
 SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,

@@ -1,7 +1,9 @@
-// Speed of the collision checker on the shipped forest (70 trunks, 3920 triangles), the world
-// the planners' timing targets are set on. A benchmark, not a test: run it by hand.
+// Speed of the collision checker on shipped worlds: the forest (70 trunks, 3920 triangles) the
+// planners' timing targets are set on, the city (16 rotated/scaled mesh blocks) and the moving
+// world (pillars plus four moving obstacles). A benchmark, not a test: run it by hand.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <random>
 
 #include "geometry/collision_checker.h"
@@ -9,32 +11,39 @@
 namespace limbic {
 namespace {
 
-const CollisionChecker& forestChecker() {
-  static const CollisionChecker checker(
-      World::load(std::string(LIMBIC_SOURCE_DIR) + "/worlds/forest.yaml"), RobotBody::sphere(0.3));
-  return checker;
+const CollisionChecker& checkerFor(const std::string& world) {
+  static std::map<std::string, std::unique_ptr<CollisionChecker>> checkers;
+  auto& checker = checkers[world];
+  if (!checker) {
+    const auto loaded = World::load(std::string(LIMBIC_SOURCE_DIR) + "/worlds/" + world + ".yaml");
+    checker = std::make_unique<CollisionChecker>(loaded, RobotBody::sphere(loaded->defaultRobotRadius()));
+  }
+  return *checker;
 }
 
-/// Fixed pseudo-random points in the forest's flight corridor.
-std::vector<Eigen::Vector3d> forestPoints(std::size_t n) {
+/// Fixed pseudo-random points inside the world's bounds, away from floor and ceiling.
+std::vector<Eigen::Vector3d> samplePoints(const World& world, std::size_t n) {
   std::mt19937 rng(42);
-  std::uniform_real_distribution<double> x(0.0, 40.0), y(0.0, 30.0), z(0.5, 4.5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Bounds& b = world.bounds();
   std::vector<Eigen::Vector3d> points;
-  for (std::size_t i = 0; i < n; ++i) points.emplace_back(x(rng), y(rng), z(rng));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d f(unit(rng), unit(rng), 0.1 + 0.8 * unit(rng));
+    points.push_back(b.min + f.cwiseProduct(b.extent()));
+  }
   return points;
 }
 
-void BM_PointFree(benchmark::State& state) {
-  const auto& checker = forestChecker();
-  const auto points = forestPoints(1024);
+void BM_PointFree(benchmark::State& state, const std::string& world) {
+  const auto& checker = checkerFor(world);
+  const auto points = samplePoints(checker.world(), 1024);
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(checker.pointFree(points[i++ % points.size()]));
 }
-BENCHMARK(BM_PointFree);
 
-void BM_Clearance(benchmark::State& state) {
-  const auto& checker = forestChecker();
-  const auto points = forestPoints(1024);
+void BM_Clearance(benchmark::State& state, const std::string& world) {
+  const auto& checker = checkerFor(world);
+  const auto points = samplePoints(checker.world(), 1024);
   QueryScope scope;
   if (state.range(0) > 0) scope.max_range_m = static_cast<double>(state.range(0));
   std::size_t i = 0;
@@ -42,11 +51,10 @@ void BM_Clearance(benchmark::State& state) {
     benchmark::DoNotOptimize(checker.clearance(points[i++ % points.size()], scope));
   }
 }
-BENCHMARK(BM_Clearance)->Arg(0)->Arg(3)->ArgName("max_range_m");
 
-void BM_SegmentFree(benchmark::State& state) {
-  const auto& checker = forestChecker();
-  const auto points = forestPoints(1024);
+void BM_SegmentFree(benchmark::State& state, const std::string& world) {
+  const auto& checker = checkerFor(world);
+  const auto points = samplePoints(checker.world(), 1024);
   const double length_m = static_cast<double>(state.range(0));
   std::size_t i = 0;
   for (auto _ : state) {
@@ -55,7 +63,15 @@ void BM_SegmentFree(benchmark::State& state) {
     benchmark::DoNotOptimize(checker.segmentFree(a, b));
   }
 }
-BENCHMARK(BM_SegmentFree)->Arg(1)->Arg(5)->ArgName("length_m");
+
+BENCHMARK_CAPTURE(BM_PointFree, forest, std::string("forest"));
+BENCHMARK_CAPTURE(BM_PointFree, city, std::string("city"));
+BENCHMARK_CAPTURE(BM_PointFree, moving, std::string("moving"));
+BENCHMARK_CAPTURE(BM_Clearance, forest, std::string("forest"))->Arg(0)->Arg(3)->ArgName("max_range_m");
+BENCHMARK_CAPTURE(BM_Clearance, city, std::string("city"))->Arg(0)->ArgName("max_range_m");
+BENCHMARK_CAPTURE(BM_Clearance, moving, std::string("moving"))->Arg(0)->ArgName("max_range_m");
+BENCHMARK_CAPTURE(BM_SegmentFree, forest, std::string("forest"))->Arg(1)->Arg(5)->ArgName("length_m");
+BENCHMARK_CAPTURE(BM_SegmentFree, city, std::string("city"))->Arg(5)->ArgName("length_m");
 
 }  // namespace
 }  // namespace limbic
