@@ -25,7 +25,9 @@ struct RobotBody {
   double boundingRadius() const;
 };
 
-/// Nearest obstacle to the robot body. distance_m is negative or zero when in collision.
+/// Nearest obstacle to the robot body. distance_m is negative or zero when in collision (then
+/// minus the penetration depth for a sphere body), and max_range_m when nothing is in range.
+/// World bounds are not obstacles.
 struct ClearanceResult {
   double distance_m = 0.0;
   Eigen::Vector3d nearest_obstacle_point = Eigen::Vector3d::Zero();
@@ -66,14 +68,19 @@ class CollisionChecker {
   const World& world() const { return *world_; }
   const RobotBody& body() const { return body_; }
 
+  /// Inside the bounds and touching no obstacle (scope.max_range_m does not apply: a touching
+  /// obstacle is always in range). Counts one point check.
   bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
+  /// Counts one distance query.
   ClearanceResult clearance(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
-  /// Segment a -> b, sampled no coarser than bounding radius / 2 (both ends included).
+  /// Segment a -> b, sampled no coarser than bounding radius / 2 (both ends included); moving
+  /// obstacles stay at scope.time_s. Counts one segment check.
   bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    const QueryScope& scope = {}) const;
   /// Resolution used by segmentFree.
   double segmentResolution() const;
-  /// Every waypoint and segment of the path; nullopt when the whole path is free.
+  /// Every waypoint and segment of the path; nullopt when the whole path (or an empty one) is
+  /// free. Counts one segment check per segment (one point check for a single waypoint).
   std::optional<PathViolation> validatePath(const std::vector<Eigen::Vector3d>& path,
                                             const QueryScope& scope = {}) const;
   /// A flown trajectory: point i is checked against the moving obstacles at times_s[i], and the

@@ -46,7 +46,21 @@ class WorldParser {
   explicit WorldParser(std::string path) : path_(std::move(path)) {}
 
   std::unique_ptr<World::Impl> parse() {
-    const YAML::Node root = loadYaml();
+    try {
+      return parseRoot(loadYaml());
+    } catch (const YAML::Exception& e) {
+      // Anything yaml-cpp rejects past parsing, e.g. a key that is itself a list.
+      fail("line " + std::to_string(e.mark.line + 1), "unreadable YAML: " + e.msg);
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw WorldError(path_ + ": " + (field.empty() ? std::string("(top level)") : field) + ": " +
+                     what);
+  }
+
+ private:
+  std::unique_ptr<World::Impl> parseRoot(const YAML::Node& root) const {
     expectKeys(root, "", {"name", "robot_radius", "solvable", "bounds", "obstacles",
                           "moving_obstacles", "queries"});
     auto impl = std::make_unique<World::Impl>();
@@ -64,12 +78,6 @@ class WorldParser {
     return impl;
   }
 
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw WorldError(path_ + ": " + (field.empty() ? std::string("(top level)") : field) + ": " +
-                     what);
-  }
-
- private:
   YAML::Node loadYaml() const {
     if (!std::filesystem::is_regular_file(path_)) {
       throw WorldError(path_ + ": cannot open world file");

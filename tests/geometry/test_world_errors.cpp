@@ -60,6 +60,8 @@ TEST_F(WorldErrors, EmptyMesh) {
 TEST_F(WorldErrors, MalformedYaml) {
   expectError(kBounds + "obstacles: [ {box: {size: [1, 1, 1]}\n" + kQueries, "line",
               "malformed YAML");
+  expectError(kBounds + "? [a, b]\n: 1\n" + kQueries, "line", "unreadable YAML");
+  expectError("- just\n- a list\n", "(top level)", "expected a map");
 }
 
 TEST_F(WorldErrors, MissingWorldFile) {
