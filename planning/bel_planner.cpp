@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "planning/path_shortcut.h"
@@ -22,6 +23,7 @@ double secondsSince(Clock::time_point start) {
 class RouteFollower {
  public:
   explicit RouteFollower(const Path& route) : route_(route) {}
+  RouteFollower(const RouteFollower&) = default;
 
   /// Advances the progress index to the route vertex nearest p within a short window ahead and
   /// returns the point `lookahead_m` further along the route.
@@ -45,12 +47,25 @@ class RouteFollower {
     return route_.back();
   }
   const Eigen::Vector3d& current() const { return route_[progress_]; }
+  /// Route length from the current vertex to the goal.
+  double remainingLength() const {
+    double length = 0.0;
+    for (std::size_t i = progress_; i + 1 < route_.size(); ++i)
+      length += (route_[i + 1] - route_[i]).norm();
+    return length;
+  }
+  void advancePastCurrent() { progress_ = std::min(progress_ + 1, route_.size() - 1); }
 
  private:
   static constexpr std::size_t kWindow = 12;
   const Path& route_;
   std::size_t progress_ = 0;
 };
+
+/// Distance from p (inside) to the nearest face of the bounds: the robot's centre must stay in.
+double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
+  return std::min((p - bounds.min).minCoeff(), (bounds.max - p).minCoeff());
+}
 
 Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
   const double n = v.norm();
@@ -60,17 +75,6 @@ Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
 Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
   const double n = v.norm();
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
-}
-
-PlanResult finish(PlannerStatus status, Path path, Clock::time_point start,
-                  std::uint64_t checks, std::uint64_t iterations) {
-  PlanResult result;
-  result.status = status;
-  result.path = std::move(path);
-  result.stats.planning_time_s = secondsSince(start);
-  result.stats.collision_checks = checks;
-  result.stats.iterations = iterations;
-  return result;
 }
 
 }  // namespace
@@ -115,81 +119,183 @@ Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 }
 
 BelPlanner::BelPlanner(BelPlannerOptions options) : options_(options) {
-  if (options_.step_m <= 0.0 || options_.lookahead_m <= 0.0)
-    throw std::invalid_argument("bel planner: step and lookahead must be positive");
+  if (!(options_.step_m > 0.0) || !(options_.max_step_m > 0.0) || !(options_.lookahead_m > 0.0))
+    throw std::invalid_argument("bel planner: step, max_step and lookahead must be positive");
+  if (options_.stall_iterations == 0)
+    throw std::invalid_argument("bel planner: stall_iterations must be at least 1");
 }
 
-PlanResult BelPlanner::solve(const PlanningProblem& problem) {
-  const Clock::time_point start_time = Clock::now();
-  const CollisionChecker& checker = *problem.checker;
-  std::uint64_t checks = 0;
-  const auto segmentFree = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    ++checks;
-    return checker.segmentFree(a, b);
-  };
+namespace {
 
-  checks += 2;
-  if (!checker.pointFree(problem.start) || !checker.pointFree(problem.goal))
-    return finish(PlannerStatus::kInvalidInput, {}, start_time, checks, 0);
+/// State of one offline solve: the waypoint, the learner, the lazily built navigation route
+/// and the stress (progress) bookkeeping. Each waypoint move is collision-free by one of two
+/// arguments, both FCL queries: it is shorter than the body's clearance at its start (every
+/// point of the move then lies in the free ball around it), or its segment was checked.
+class OfflineSearch {
+ public:
+  OfflineSearch(const BelPlannerOptions& options, const PlanningProblem& problem)
+      : options_(options),
+        problem_(problem),
+        checker_(*problem.checker),
+        learner_(options.gains),
+        path_{problem.start} {}
 
-  // Υ(EI): the coarse navigation route through free space.
-  const NavigationGrid grid(checker, options_.grid);
-  const GridRoute route = grid.route(problem.start, problem.goal);
-  checks += grid.collisionChecks() + route.expanded_cells;  // lazy cell + join checks
-  if (route.status == RouteStatus::kNoRoute)
-    return finish(PlannerStatus::kInfeasible, {}, start_time, checks, 0);
-  if (route.status == RouteStatus::kBudgetExhausted)
-    return finish(PlannerStatus::kTimeout, {}, start_time, checks, 0);
-
-  RouteFollower follower(route.points);
-  BelWaypointLearner learner(options_.gains);
-  const QueryScope repulsion_scope{0.0, true, options_.gains.influence_distance_m};
-  Path path{problem.start};
-  Eigen::Vector3d p = problem.start;
-  std::uint64_t iteration = 0;
-  for (; iteration < options_.max_iterations; ++iteration) {
-    const double to_goal = (problem.goal - p).norm();
-    if (to_goal <= options_.step_m && segmentFree(p, problem.goal)) {
-      if (to_goal > 0.0) path.push_back(problem.goal);
-      break;
+  PlanResult run() {
+    if (!checkedPointFree(problem_.start) || !checkedPointFree(problem_.goal))
+      return finish(PlannerStatus::kInvalidInput, {});
+    if (checkedSegmentFree(problem_.start, problem_.goal))
+      return finishPath();  // the straight line is free: nothing can be shorter
+    for (; iteration_ < options_.max_iterations; ++iteration_) {
+      if (secondsSince(start_time_) > problem_.time_limit_s)
+        return finish(PlannerStatus::kTimeout, std::move(path_));
+      if (const auto failure = advance()) return finish(*failure, std::move(path_));
+      if (reachedGoal()) return finishPath();
     }
-    if (secondsSince(start_time) > problem.time_limit_s)
-      return finish(PlannerStatus::kTimeout, std::move(path), start_time, checks, iteration);
-
-    ++checks;
-    const ClearanceResult clearance = checker.clearance(p, repulsion_scope);
-    const Eigen::Vector3d u_pf = potentialField(p, problem.goal, clearance, options_.gains);
-    const Eigen::Vector3d carrot = follower.carrot(p, options_.lookahead_m);
-    const Eigen::Vector3d upsilon = unitOrZero(carrot - p);
-    const Eigen::Vector3d u_bel = learner.step(u_pf, upsilon, Eigen::Vector3d::Zero());
-
-    const Eigen::Vector3d delta = clampNorm(options_.step_m * u_bel, options_.step_m);
-    if (delta.squaredNorm() < 1e-12) continue;  // weights start at 0: the first steps learn
-    Eigen::Vector3d next = p + delta;
-    // A blocked BEL step falls back to the navigation route, whose moves are free by
-    // construction (planning/navigation_grid.h): first towards the carrot, then onto the route.
-    if (!segmentFree(p, next)) {
-      next = p + clampNorm(carrot - p, options_.step_m);
-      if (!segmentFree(p, next)) {
-        next = follower.current();
-        if (!segmentFree(p, next))
-          return finish(PlannerStatus::kApproximateSolution, std::move(path), start_time, checks,
-                        iteration);
-      }
-    }
-    path.push_back(next);
-    p = next;
+    return finish(PlannerStatus::kTimeout, std::move(path_));
   }
-  if ((path.back() - problem.goal).norm() > problem.goal_tolerance_m)
-    return finish(PlannerStatus::kTimeout, std::move(path), start_time, checks, iteration);
 
-  if (options_.shortcut) checks += shortcutPath(checker, path);
-  // Never report a path that fails the geometry service's check as a success.
-  checks += path.size();
-  const PlannerStatus status = checker.validatePath(path)
-                                   ? PlannerStatus::kApproximateSolution
-                                   : PlannerStatus::kExactSolution;
-  return finish(status, std::move(path), start_time, checks, iteration);
+ private:
+  /// One iteration of Algorithm 5's high level; a status when the search must stop.
+  std::optional<PlannerStatus> advance() {
+    const Eigen::Vector3d& p = path_.back();
+    ++checks_;
+    const ClearanceResult clearance = checker_.clearance(p, sensingScope());
+    free_radius_m_ = std::min(clearance.found ? clearance.distance_m : sensingScope().max_range_m,
+                              distanceToBoundary(checker_.world().bounds(), p));
+    if (free_radius_m_ >= (problem_.goal - p).norm()) {
+      path_.push_back(problem_.goal);
+      return std::nullopt;
+    }
+    const Eigen::Vector3d u_pf = potentialField(p, problem_.goal, clearance, options_.gains);
+    const Eigen::Vector3d u_bel = learner_.step(u_pf, environmentInformation(p), Eigen::Vector3d::Zero());
+    const Eigen::Vector3d delta = clampNorm(options_.step_m * u_bel, options_.max_step_m);
+    if (delta.squaredNorm() > 1e-12) moveBy(delta);  // weights start at 0: first steps learn
+    return relieveStress();
+  }
+
+  /// Υ(EI): straight to the goal until stress asks for the navigation route, then along it.
+  Eigen::Vector3d environmentInformation(const Eigen::Vector3d& p) {
+    const Eigen::Vector3d target =
+        follower_ ? follower_->carrot(p, options_.lookahead_m) : problem_.goal;
+    return unitOrZero(target - p);
+  }
+
+  void moveBy(const Eigen::Vector3d& delta) {
+    const Eigen::Vector3d& p = path_.back();
+    const Eigen::Vector3d next = p + delta;
+    if (delta.norm() < free_radius_m_ || checkedSegmentFree(p, next)) path_.push_back(next);
+  }
+
+  /// Stress in the emotional sense: no progress for a while. The first time it builds the
+  /// navigation route (what a potential field lacks in a trap); later it puts the waypoint back
+  /// on the route, whose moves are free by construction.
+  std::optional<PlannerStatus> relieveStress() {
+    const double progress = progressMeasure();
+    if (progress < best_progress_ - kProgressEpsilon_m) {
+      best_progress_ = progress;
+      stalled_ = 0;
+      return std::nullopt;
+    }
+    if (++stalled_ < options_.stall_iterations) return std::nullopt;
+    stalled_ = 0;
+    best_progress_ = std::numeric_limits<double>::infinity();
+    if (!follower_) return buildRoute();
+    const Eigen::Vector3d on_route = follower_->current();
+    if (!checkedSegmentFree(path_.back(), on_route))
+      return PlannerStatus::kApproximateSolution;
+    path_.push_back(on_route);
+    follower_->advancePastCurrent();
+    return std::nullopt;
+  }
+
+  /// Coarse to fine: a coarse grid is cheap but its inflation closes narrow gaps, so only the
+  /// finest grid may call a goal unreachable.
+  std::optional<PlannerStatus> buildRoute() {
+    for (const double cell_size_m : routeCellSizes()) {
+      NavigationGridOptions grid_options = options_.grid;
+      grid_options.cell_size_m = cell_size_m;
+      route_ = NavigationGrid(checker_, grid_options).route(path_.back(), problem_.goal);
+      checks_ += route_.collision_checks;
+      if (route_.status != RouteStatus::kNoRoute) break;
+    }
+    if (route_.status == RouteStatus::kNoRoute) return PlannerStatus::kInfeasible;
+    if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
+    follower_.emplace(route_.points);
+    return std::nullopt;
+  }
+
+  std::vector<double> routeCellSizes() const {
+    if (options_.grid.cell_size_m > 0.0) return {options_.grid.cell_size_m};
+    const double radius_m = checker_.body().boundingRadius();
+    return {2.0 * radius_m, radius_m};
+  }
+
+  /// Distance still to go: straight to the goal before the route exists, along it after.
+  double progressMeasure() const {
+    const Eigen::Vector3d& p = path_.back();
+    if (!follower_) return (problem_.goal - p).norm();
+    return follower_->remainingLength() + (follower_->current() - p).norm();
+  }
+
+  bool reachedGoal() const {
+    return (path_.back() - problem_.goal).norm() <= problem_.goal_tolerance_m;
+  }
+
+  PlanResult finishPath() {
+    if (path_.back() != problem_.goal) path_.push_back(problem_.goal);
+    if (options_.shortcut) checks_ += shortcutPath(checker_, path_);
+    // Never report a path that fails the geometry service's check as a success.
+    checks_ += path_.size();
+    const bool valid = !checker_.validatePath(path_);
+    return finish(valid ? PlannerStatus::kExactSolution : PlannerStatus::kApproximateSolution,
+                  std::move(path_));
+  }
+
+  PlanResult finish(PlannerStatus status, Path path) const {
+    PlanResult result;
+    result.status = status;
+    result.path = std::move(path);
+    result.stats.planning_time_s = secondsSince(start_time_);
+    result.stats.collision_checks = checks_;
+    result.stats.iterations = iteration_;
+    return result;
+  }
+
+  QueryScope sensingScope() const {
+    QueryScope scope;
+    scope.max_range_m = std::max(options_.gains.influence_distance_m, options_.max_step_m);
+    return scope;
+  }
+  bool checkedPointFree(const Eigen::Vector3d& p) {
+    ++checks_;
+    return checker_.pointFree(p);
+  }
+  bool checkedSegmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    ++checks_;
+    return checker_.segmentFree(a, b);
+  }
+
+  static constexpr double kProgressEpsilon_m = 0.05;
+
+  const BelPlannerOptions& options_;
+  const PlanningProblem& problem_;
+  const CollisionChecker& checker_;
+  const Clock::time_point start_time_ = Clock::now();
+  BelWaypointLearner learner_;
+  Path path_;
+  GridRoute route_;
+  std::optional<RouteFollower> follower_;
+  double free_radius_m_ = 0.0;
+  double best_progress_ = std::numeric_limits<double>::infinity();
+  std::size_t stalled_ = 0;
+  std::uint64_t iteration_ = 0;
+  std::uint64_t checks_ = 0;
+};
+
+}  // namespace
+
+PlanResult BelPlanner::solve(const PlanningProblem& problem) {
+  return OfflineSearch(options_, problem).run();
 }
 
 /// Visits every named parameter of the options, so reading and listing share one table.
@@ -205,6 +311,8 @@ void forEachParam(Options& o, const F& f) {
   f("repulsive_gain", o.gains.repulsive_gain);
   f("influence_distance", o.gains.influence_distance_m);
   f("step", o.step_m);
+  f("max_step", o.max_step_m);
+  f("stall_iterations", o.stall_iterations);
   f("lookahead", o.lookahead_m);
   f("max_iterations", o.max_iterations);
   f("shortcut", o.shortcut);

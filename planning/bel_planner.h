@@ -37,7 +37,7 @@ struct BelPlannerGains {
   std::array<double, 6> k_si{0.2, 0.2, 0.2, 0.2, 1.0, 1.0};
   std::array<double, 6> k_es{0.2, 0.2, 0.2, 0.2, 0.3, 1.0};
   double k_v = 0.6;  ///< amygdala learning rate (Theorem 8: |1 − K_v SI²| < 1)
-  double k_w = 0.3;  ///< orbitofrontal learning rate
+  double k_w = 0.5;  ///< orbitofrontal learning rate
   double attractive_gain = 1.0;       ///< 1/m; attraction saturates at unit length
   double repulsive_gain = 0.05;       ///< m
   double influence_distance_m = 1.0;  ///< d0: obstacles farther than this do not repel
@@ -45,10 +45,14 @@ struct BelPlannerGains {
 
 struct BelPlannerOptions {
   BelPlannerGains gains;
-  double step_m = 0.5;        ///< waypoint advance per iteration at full BEL output
-  double lookahead_m = 1.5;   ///< where on the navigation route Υ(EI) points
+  double step_m = 1.0;         ///< waypoint advance per iteration at unit BEL output
+  double max_step_m = 2.0;     ///< longest advance, however free the space around
+  double lookahead_m = 1.5;    ///< where on the navigation route Υ(EI) points
+  /// Stress: iterations without progress after which the environment information is refined
+  /// (the navigation route is computed, or the waypoint is put back on it).
+  std::size_t stall_iterations = 12;
   std::size_t max_iterations = 20'000;
-  bool shortcut = true;       ///< drop waypoints a checked straight segment can skip
+  bool shortcut = true;        ///< drop waypoints a checked straight segment can skip
   NavigationGridOptions grid;
 };
 

@@ -40,6 +40,10 @@ const Offsets& neighbourOffsets() {
 /// Cells within this many cells of the start (goal) may be joined to it by a checked segment.
 constexpr int kConnectRadiusCells = 2;
 
+/// Clearance queries look this many cells far; a larger free ball marks more cells per query
+/// but each query then sees more obstacles.
+constexpr double kBallRangeCells = 8.0;
+
 /// Calls f on every in-grid cell of the cube of half-width `radius` around `c`.
 template <typename Inside, typename F>
 void forEachCellInCube(const Eigen::Vector3i& c, int radius, const Inside& inside, const F& f) {
@@ -55,15 +59,10 @@ void forEachCellInCube(const Eigen::Vector3i& c, int radius, const Inside& insid
 
 NavigationGrid::NavigationGrid(const CollisionChecker& checker, NavigationGridOptions options)
     : checker_(checker),
-      inflated_checker_(checker.sharedWorld(),
-                        RobotBody::sphere(checker.body().boundingRadius() +
-                                          0.5 * std::sqrt(3.0) *
-                                              (options.cell_size_m > 0.0
-                                                   ? options.cell_size_m
-                                                   : checker.body().boundingRadius()))),
       options_(options),
       cell_size_m_(options.cell_size_m > 0.0 ? options.cell_size_m
-                                             : checker.body().boundingRadius()) {
+                                             : checker.body().boundingRadius()),
+      inflation_m_(0.5 * std::sqrt(3.0) * cell_size_m_) {
   const Bounds& bounds = checker.world().bounds();
   origin_ = bounds.min;
   const Eigen::Vector3d cells = bounds.extent() / cell_size_m_;
@@ -104,11 +103,32 @@ GridRoute NavigationGrid::route(const Eigen::Vector3d& start, const Eigen::Vecto
   std::vector<std::int32_t> parent(n, kNoParent);
   std::vector<bool> closed(n, false);
 
+  const auto segmentFree = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    ++result.collision_checks;
+    return checker_.segmentFree(a, b, scope);
+  };
+  // One clearance query decides a whole ball of cells: every cell centre within
+  // (clearance − inflation) of a free centre is free for the inflated body too.
+  QueryScope ball_scope = scope;
+  ball_scope.max_range_m = std::min(scope.max_range_m, kBallRangeCells * cell_size_m_);
   const auto isFree = [&](const Cell& c) {
     CellState& s = state[index(c)];
-    if (s == CellState::kUnknown)
-      s = inflated_checker_.pointFree(centre(c), scope) ? CellState::kFree : CellState::kBlocked;
-    return s == CellState::kFree;
+    if (s != CellState::kUnknown) return s == CellState::kFree;
+    ++result.collision_checks;
+    const Eigen::Vector3d p = centre(c);
+    const ClearanceResult clearance = checker_.clearance(p, ball_scope);
+    const double free_m =
+        (clearance.found ? clearance.distance_m : ball_scope.max_range_m) - inflation_m_;
+    if (free_m <= 0.0 || !checker_.world().bounds().contains(p)) {
+      s = CellState::kBlocked;
+      return false;
+    }
+    const int reach = static_cast<int>(std::floor(free_m / cell_size_m_));
+    forEachCellInCube(c, reach, [&](const Cell& x) { return inside(x); }, [&](const Cell& x) {
+      if ((centre(x) - p).norm() < free_m) state[index(x)] = CellState::kFree;
+    });
+    s = CellState::kFree;
+    return true;
   };
   const auto heuristic = [&](const Cell& c) {
     return static_cast<float>(options_.heuristic_weight * (centre(c) - goal).norm());
@@ -128,14 +148,14 @@ GridRoute NavigationGrid::route(const Eigen::Vector3d& start, const Eigen::Vecto
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
   for (int radius = 1; radius <= kConnectRadiusCells && open.empty(); ++radius)
     forEachCellWithin(*start_cell, radius, [&](const Cell& s) {
-      if (!isFree(s) || !checker_.segmentFree(start, centre(s), scope)) return;
+      if (!isFree(s) || !segmentFree(start, centre(s))) return;
       const auto i = static_cast<std::int32_t>(index(s));
       g[i] = static_cast<float>((centre(s) - start).norm());
       open.push({g[i] + heuristic(s), i});
     });
   const auto joinsGoal = [&](const Cell& c) {
     return ((c - *goal_cell).cwiseAbs().array() <= kConnectRadiusCells).all() &&
-           checker_.segmentFree(centre(c), goal, scope);
+           segmentFree(centre(c), goal);
   };
 
   const Offsets& offsets = neighbourOffsets();

@@ -18,6 +18,7 @@ namespace limbic {
 
 struct NavigationGridOptions {
   /// Cell edge; 0 picks the robot's bounding radius (fine enough for gaps of ~3 diameters).
+  /// The BEL planner, given 0, tries twice the radius first and falls back to the radius.
   double cell_size_m = 0.0;
   /// A* heuristic inflation; > 1 expands far fewer cells for a slightly longer route, which the
   /// planner's shortcutting takes back.
@@ -33,6 +34,7 @@ struct GridRoute {
   /// Cell centres from the start's cell to the goal's cell, then the exact goal.
   std::vector<Eigen::Vector3d> points;
   std::size_t expanded_cells = 0;
+  std::uint64_t collision_checks = 0;  ///< clearance and segment queries of this search
 };
 
 /// A cell is free when the robot body inflated by half a cell diagonal is free at its centre.
@@ -49,7 +51,6 @@ class NavigationGrid {
                   const QueryScope& scope = {}) const;
 
   double cellSize() const { return cell_size_m_; }
-  std::uint64_t collisionChecks() const { return inflated_checker_.counts().point_checks; }
 
  private:
   using Cell = Eigen::Vector3i;
@@ -59,9 +60,9 @@ class NavigationGrid {
   bool inside(const Cell& c) const;
 
   const CollisionChecker& checker_;
-  CollisionChecker inflated_checker_;
   NavigationGridOptions options_;
   double cell_size_m_;
+  double inflation_m_;  ///< half a cell diagonal
   Eigen::Vector3d origin_;
   Eigen::Vector3i dims_;
 };
