@@ -24,6 +24,7 @@ namespace {
 struct CompareOptions {
   CompareConfig config;
   std::vector<std::string> params;  ///< "planner.key=value"
+  std::vector<std::string> time_limits;  ///< "planner=seconds"
   std::string out_dir = "results/compare";
 };
 
@@ -98,9 +99,29 @@ void writeOutputs(const CompareResults& results, const std::string& dir) {
   writeObstacleSlicesCsv(dir + "/obstacles.csv", slices);
 }
 
+/// "--time-limit-for rrtstar=5" gives rrtstar 5 s per run.
+void addPlannerTimeLimits(CompareConfig& config, const std::vector<std::string>& assignments) {
+  for (const std::string& assignment : assignments) {
+    const auto [planner, seconds] = parseParamAssignment(assignment);
+    std::size_t used = 0;
+    double limit_s = 0.0;
+    try {
+      limit_s = std::stod(seconds, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != seconds.size()) {
+      throw std::invalid_argument("--time-limit-for expects planner=seconds, got '" +
+                                  assignment + "'");
+    }
+    config.planner_time_limits_s[planner] = limit_s;
+  }
+}
+
 int runCompare(const CompareOptions& options) {
   CompareConfig config = options.config;
   addPlannerParams(config, options.params);
+  addPlannerTimeLimits(config, options.time_limits);
   const CompareStudy study(config);  // every input check happens here, before any run
   prepareOutputDir(options.out_dir);
   const CompareResults results = study.run(terminalProgress());
@@ -131,6 +152,8 @@ void addCompareCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--runs", config.runs, "Runs per planner and query")->capture_default_str();
   cmd->add_option("--time-limit", config.time_limit_s, "Time limit per run, s")
       ->capture_default_str();
+  cmd->add_option("--time-limit-for", options->time_limits,
+                  "Time limit of one planner, planner=seconds (repeatable), e.g. rrtstar=5");
   cmd->add_option("--goal-tolerance", config.goal_tolerance_m, "Goal tolerance, m")
       ->capture_default_str();
   cmd->add_option("--seed", config.seed, "Seed of run 0; run r uses seed + r")

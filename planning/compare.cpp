@@ -31,9 +31,15 @@ void checkConfig(const CompareConfig& config) {
   if (config.jobs < 1) {
     throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(config.jobs));
   }
-  if (!(config.time_limit_s > 0.0) || !std::isfinite(config.time_limit_s)) {
-    throw std::invalid_argument("--time-limit must be positive and finite, got " +
-                                std::to_string(config.time_limit_s));
+  const auto check_limit = [](const std::string& flag, double limit_s) {
+    if (!(limit_s > 0.0) || !std::isfinite(limit_s)) {
+      throw std::invalid_argument(flag + " must be positive and finite, got " +
+                                  std::to_string(limit_s));
+    }
+  };
+  check_limit("--time-limit", config.time_limit_s);
+  for (const auto& [planner, limit_s] : config.planner_time_limits_s) {
+    check_limit("--time-limit-for " + planner, limit_s);
   }
   const std::set<std::string> unique(config.planners.begin(), config.planners.end());
   if (unique.size() != config.planners.size()) {
@@ -42,6 +48,12 @@ void checkConfig(const CompareConfig& config) {
   for (const auto& entry : config.planner_params) {
     if (!unique.count(entry.first)) {
       throw std::invalid_argument("--param given for planner '" + entry.first +
+                                  "', which is not in --planners");
+    }
+  }
+  for (const auto& entry : config.planner_time_limits_s) {
+    if (!unique.count(entry.first)) {
+      throw std::invalid_argument("--time-limit-for given for planner '" + entry.first +
                                   "', which is not in --planners");
     }
   }
@@ -61,6 +73,11 @@ PlannerParams resolveParams(const CompareConfig& config, const std::string& plan
 
 double robotRadius(const World& world, const Query& query) {
   return query.robot_radius_m.value_or(world.defaultRobotRadius());
+}
+
+double timeLimit(const CompareConfig& config, const std::string& planner) {
+  const auto it = config.planner_time_limits_s.find(planner);
+  return it == config.planner_time_limits_s.end() ? config.time_limit_s : it->second;
 }
 
 std::string sanitize(std::string name) {
@@ -208,7 +225,7 @@ CompareStudy::CompareStudy(CompareConfig config) : config_(std::move(config)) {
         c.problem.start = query.start;
         c.problem.goal = query.goal;
         c.problem.goal_tolerance_m = config_.goal_tolerance_m;
-        c.problem.time_limit_s = config_.time_limit_s;
+        c.problem.time_limit_s = timeLimit(config_, c.planner);
         cases_.push_back(std::move(c));
       }
     }
@@ -320,6 +337,7 @@ void writeCompareJson(const CompareResults& results, const std::string& file) {
         {"planner_params", planner_params},
         {"runs", config.runs},
         {"time_limit_s", config.time_limit_s},
+        {"planner_time_limits_s", config.planner_time_limits_s},
         {"goal_tolerance_m", config.goal_tolerance_m},
         {"seed", config.seed},
         {"jobs", config.jobs},
@@ -379,6 +397,9 @@ std::vector<std::string> writeCompareLogs(const CompareResults& results, const s
     experiment.start_time = results.started;
     experiment.seed = results.config.seed;
     experiment.time_limit_s = results.config.time_limit_s;
+    for (const auto& entry : results.config.planner_time_limits_s) {
+      experiment.time_limit_s = std::max(experiment.time_limit_s, entry.second);
+    }
     experiment.memory_limit_mb = 0.0;  // limbic sets no memory limit
     experiment.runs_per_planner = results.config.runs;
     std::size_t last = first;
@@ -387,6 +408,7 @@ std::vector<std::string> writeCompareLogs(const CompareResults& results, const s
          ++last) {
       const CompareCase& c = results.cases[last];
       BenchmarkLogPlanner planner{c.planner, makePlanner(c.planner, c.params)->params(), {}};
+      planner.common["time_limit_s"] = formatDouble(c.problem.time_limit_s);
       for (std::size_t r = 0; r < runs_per_case; ++r) {
         const CompareRun& run = results.runs[last * runs_per_case + r];
         planner.runs.push_back(toLogRun(run));

@@ -28,6 +28,8 @@ struct CompareConfig {
   std::map<std::string, PlannerParams> planner_params;  ///< overrides, by planner name
   int runs = 10;
   double time_limit_s = 1.0;
+  /// Per-planner time limits that replace time_limit_s (e.g. anytime planners given longer).
+  std::map<std::string, double> planner_time_limits_s;
   double goal_tolerance_m = 0.05;
   std::uint64_t seed = 1;
   int jobs = 1;
@@ -91,6 +93,8 @@ using CompareProgress = std::function<void(std::size_t, std::size_t)>;
 /// planning: it loads the worlds, makes each planner once, and throws std::invalid_argument
 /// (one line naming the flag, file or planner) for an unknown planner or parameter, runs < 1,
 /// jobs < 1, a time limit that is not positive, or a world without queries.
+/// The benchmark logs give the longest time limit as the experiment's and each planner's own
+/// limit among its settings.
 class CompareStudy {
  public:
   explicit CompareStudy(CompareConfig config);

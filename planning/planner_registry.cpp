@@ -73,7 +73,7 @@ std::vector<std::string> plannerNames() {
 std::pair<std::string, std::string> parseParamAssignment(const std::string& assignment) {
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
-    throw std::invalid_argument("--param expects key=value, got '" + assignment + "'");
+    throw std::invalid_argument("'" + assignment + "' is not of the form key=value");
   }
   return {assignment.substr(0, equals), assignment.substr(equals + 1)};
 }

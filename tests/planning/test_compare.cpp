@@ -86,6 +86,15 @@ TEST(Compare, SummariesCountSuccessesAndUseSuccessfulPathsOnly) {
   EXPECT_EQ(window.length_m.samples, 3u);
 }
 
+TEST(Compare, PlannerTimeLimitsReplaceTheCommonOne) {
+  CompareConfig config = smallStudy();
+  config.planner_time_limits_s["rrtstar"] = 7.0;
+  const CompareStudy study(config);
+  for (const CompareCase& c : study.cases()) {
+    EXPECT_EQ(c.problem.time_limit_s, c.planner == "rrtstar" ? 7.0 : config.time_limit_s);
+  }
+}
+
 TEST(Compare, QuartilesInterpolateBetweenOrderStatistics) {
   const Quartiles q = quartiles({5, 1, 4, 2, 3});
   EXPECT_DOUBLE_EQ(q.q1, 2.0);
@@ -111,6 +120,8 @@ TEST(Compare, BadInputIsRefusedBeforeAnyRun) {
   refused([](CompareConfig& c) { c.planner_params["prmstar"] = {{"range", "1"}}; });
   refused([](CompareConfig& c) { c.planner_params["rrt"] = {{"no_such_param", "1"}}; });
   refused([](CompareConfig& c) { c.world_files = {worldPath("no_such_world")}; });
+  refused([](CompareConfig& c) { c.planner_time_limits_s["rrt"] = 0.0; });
+  refused([](CompareConfig& c) { c.planner_time_limits_s["prmstar"] = 1.0; });
 
   const std::string no_queries =
       (std::filesystem::temp_directory_path() / "limbic_compare_no_queries.yaml").string();
