@@ -1,5 +1,6 @@
 // `limbic world FILE`: loads a world and prints what it holds and how its queries stand.
 #include <Eigen/Core>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -136,6 +137,18 @@ void printText(const World& world, const std::vector<QueryStatus>& queries) {
   }
 }
 
+/// One row per triangle: its three corners in the world frame at time t_s.
+void writeTrianglesCsv(const World& world, double t_s, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::invalid_argument("--triangles-csv: cannot write '" + path + "'");
+  out << "x0,y0,z0,x1,y1,z1,x2,y2,z2\n" << std::setprecision(9);
+  const std::vector<Eigen::Vector3d> corners = world.obstacleTriangles(t_s);
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector3d& c = corners[i];
+    out << c.x() << ',' << c.y() << ',' << c.z() << (i % 3 == 2 ? '\n' : ',');
+  }
+}
+
 }  // namespace
 
 void addWorldCommand(CLI::App& root, int& exit_code) {
@@ -143,9 +156,15 @@ void addWorldCommand(CLI::App& root, int& exit_code) {
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("file", *file, "World YAML file")->required();
+  auto triangles_csv = std::make_shared<std::string>();
+  auto time_s = std::make_shared<double>(0.0);
   cmd->add_flag("--json", *json, "Print the summary as JSON");
-  cmd->callback([file, json, &exit_code] {
+  cmd->add_option("--triangles-csv", *triangles_csv,
+                  "Also write every obstacle triangle (world frame) to this CSV, for plots");
+  cmd->add_option("--time", *time_s, "Time at which moving obstacles are exported, s");
+  cmd->callback([file, json, triangles_csv, time_s, &exit_code] {
     const std::shared_ptr<const World> world = World::load(*file);
+    if (!triangles_csv->empty()) writeTrianglesCsv(*world, *time_s, *triangles_csv);
     const std::vector<QueryStatus> queries = queryStatuses(world);
     if (*json) {
       printJson(*world, queries);
