@@ -87,7 +87,7 @@ void writeTrajectoryCsv(const FlightResult& result, const fs::path& path) {
          "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,p_radps,q_radps,r_radps,"
          "omega1_radps,omega2_radps,omega3_radps,omega4_radps,u1_n,u2_nm,u3_nm,u4_nm,"
          "omega1_cmd_radps,omega2_cmd_radps,omega3_cmd_radps,omega4_cmd_radps\n";
-  out << std::setprecision(9);
+  out << std::setprecision(7);
   for (const FlightSample& s : result.log) {
     out << s.time_s;
     for (int i = 0; i < 3; ++i) out << ',' << s.reference.position_m[i];
@@ -156,18 +156,9 @@ void writeComparisonTable(const std::vector<FlightResult>& results, const fs::pa
   writeJson(rows, dir / "table.json");
 }
 
-std::string folderName(const std::string& scenario) {
-  std::string name = scenario;
-  for (char& c : name) {
-    if (c == '+') c = 'p';
-    if (c == '-') c = 'm';
-  }
-  return name;
-}
-
 void printSummaryLine(const FlightResult& r) {
   const FlightMetrics& m = r.metrics;
-  std::cout << std::left << std::setw(16) << r.scenario << std::setw(5) << r.controller
+  std::cout << std::left << std::setw(20) << r.scenario << std::setw(5) << r.controller
             << (m.stable ? " stable  " : " UNSTABLE") << "  rmse " << formatNumber(m.rmse_position_m, 4)
             << " m  max err " << formatNumber(m.max_position_error_m, 4) << " m  max att "
             << formatNumber(m.max_attitude_deg, 2) << " deg  settle " << formatNumber(m.settling_time_s, 2)
@@ -190,7 +181,7 @@ int runFly(const FlyOptions& options) {
   const bool flat = scenarios.size() == 1 && controllers.size() == 1;
   std::vector<FlightResult> results;
   for (const Scenario& scenario : scenarios) {
-    const fs::path scenario_dir = flat ? out_dir : out_dir / folderName(scenario.name);
+    const fs::path scenario_dir = flat ? out_dir : out_dir / scenario.name;
     std::vector<std::string> plot_args = {"--out-dir", scenario_dir.string(), "--title", scenario.name};
     for (const auto& controller : controllers) {
       FlightResult result = runScenario(scenario, *controller, nominal, run);

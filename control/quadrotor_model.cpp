@@ -8,17 +8,26 @@
 
 namespace limbic {
 
-QuadrotorParams QuadrotorParams::scaled(double factor) const {
+ParameterScaling ParameterScaling::uniform(double factor) {
+  return {factor, factor, factor, factor, factor, factor, factor};
+}
+
+ParameterScaling ParameterScaling::adverse(double fraction) {
+  const double up = 1.0 + fraction, down = 1.0 - fraction;
+  return {up, up, down, down, up, down, up};
+}
+
+QuadrotorParams QuadrotorParams::scaled(const ParameterScaling& scaling) const {
   QuadrotorParams p = *this;
-  p.mass_kg *= factor;
-  p.arm_length_m *= factor;
-  p.inertia_kgm2 *= factor;
-  p.thrust_factor *= factor;
-  p.drag_factor *= factor;
-  p.rotor_inertia_kgm2 *= factor;
-  p.motor_back_emf_vs *= factor;
-  p.motor_torque_nm_per_a *= factor;
-  p.motor_resistance_ohm *= factor;
+  p.mass_kg *= scaling.mass;
+  p.inertia_kgm2 *= scaling.inertia;
+  p.rotor_inertia_kgm2 *= scaling.inertia;
+  p.arm_length_m *= scaling.arm_length;
+  p.thrust_factor *= scaling.thrust_factor;
+  p.drag_factor *= scaling.drag_factor;
+  p.motor_back_emf_vs *= scaling.motor_constants;
+  p.motor_torque_nm_per_a *= scaling.motor_constants;
+  p.motor_resistance_ohm *= scaling.motor_resistance;
   return p;
 }
 

@@ -41,10 +41,27 @@ struct QuadrotorParams {
   double motor_voltage_max_v = 0.0;
   double rotor_time_constant_s = 0.0;  ///< τ of the first-order rotor model
 
-  /// The same plant with every physical parameter (mass, arm, inertias, b, d, J_r, K_E, K_M, R)
-  /// multiplied by `factor`; limits, gravity, gear ratio/efficiency and τ are kept. The seed's
-  /// uncertainty scenario uses factor 1.1 and 0.9.
-  QuadrotorParams scaled(double factor) const;
+  /// The same plant with its physical parameters multiplied group by group (see
+  /// ParameterScaling); limits, gravity, gear ratio/efficiency and τ are kept.
+  QuadrotorParams scaled(const struct ParameterScaling& scaling) const;
+};
+
+/// Multiplicative errors on the plant parameters, by group, for the uncertainty scenarios.
+struct ParameterScaling {
+  double mass = 1.0;
+  double inertia = 1.0;       ///< Ixx, Iyy, Izz and J_r
+  double arm_length = 1.0;
+  double thrust_factor = 1.0;  ///< b
+  double drag_factor = 1.0;    ///< d
+  double motor_constants = 1.0;    ///< K_E and K_M
+  double motor_resistance = 1.0;   ///< R
+
+  /// Every parameter times `factor` (the seed's ±10 %: 1.1 and 0.9). Note that a uniform factor
+  /// cancels in thrust/mass and changes the rotational authority b·l/I only by `factor`.
+  static ParameterScaling uniform(double factor);
+  /// Every parameter off by `fraction` in the direction that hurts: heavier, more inertia,
+  /// shorter arm, weaker thrust, more rotor drag, weaker motors with more resistance.
+  static ParameterScaling adverse(double fraction);
 };
 
 /// Reads and validates a parameter file; throws std::invalid_argument naming file and field.

@@ -43,17 +43,17 @@ Scenario disturbance() {
   Scenario s = square();
   s.name = "disturbance";
   WrenchPulse pulse;
-  pulse.start_s = 12.0;
+  pulse.start_s = 10.0;
   pulse.duration_s = 0.02;
   pulse.wrench.torque_nm = {0.0, 2.0, 0.0};
   s.disturbances.pulses.push_back(pulse);
   return s;
 }
 
-Scenario uncertainty(double scale, const std::string& name) {
+Scenario uncertainty(const ParameterScaling& scaling, const std::string& name) {
   Scenario s = square();
   s.name = name;
-  s.parameter_scale = scale;
+  s.plant_scaling = scaling;
   return s;
 }
 
@@ -114,13 +114,17 @@ std::vector<Scenario> makeScenarios(const std::string& name) {
   if (name == "takeoff") return {takeoff()};
   if (name == "square") return {square()};
   if (name == "disturbance") return {disturbance()};
-  if (name == "uncertainty") return {uncertainty(1.1, "uncertainty+10"), uncertainty(0.9, "uncertainty-10")};
+  if (name == "uncertainty") {
+    return {uncertainty(ParameterScaling::uniform(1.1), "uncertainty_plus10"),
+            uncertainty(ParameterScaling::uniform(0.9), "uncertainty_minus10"),
+            uncertainty(ParameterScaling::adverse(0.1), "uncertainty_adverse")};
+  }
   throw std::invalid_argument("unknown scenario '" + name + "' (known: takeoff|square|disturbance|uncertainty)");
 }
 
 FlightResult runScenario(const Scenario& scenario, const Controller& controller, const QuadrotorParams& nominal,
                          const RunOptions& options) {
-  const QuadrotorParams plant = nominal.scaled(scenario.parameter_scale);
+  const QuadrotorParams plant = nominal.scaled(scenario.plant_scaling);
   ClosedLoopSimulator sim(nominal, plant, controller.clone(), options.simulation, scenario.disturbances);
   sim.reset(hoverState(sim.plant(), scenario.start_position_m));
 

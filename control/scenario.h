@@ -10,11 +10,14 @@
 ///                → (3,1,2): climb to 1 m, the 5 m × 5 m square at 1 m/s, the 1 m climb 1 m before
 ///                the start corner, then 2 m on along +X, ending at (3,1,2) as in figure 2.5.
 ///                Trapezoidal legs with 1 m/s² ramps, stopping at each corner; 5 s hover at the end.
-///   disturbance  square plus a 2 N·m pitch torque for 20 ms at t = 12 s (mid +Y leg). With
+///   disturbance  square plus a 2 N·m pitch torque for 20 ms at t = 10 s (cruise of the +Y leg). With
 ///                OS4's rotors the largest pitch moment is about 2.2 N·m, so a much longer 2 N·m
 ///                pulse could not be rejected by any controller; the seed does not state one.
-///   uncertainty  square with every plant parameter ×1.1 ("uncertainty+10") and ×0.9
-///                ("uncertainty-10"), controller gains and nominal model unchanged.
+///   uncertainty  square with every plant parameter ×1.1 ("uncertainty_plus10") and ×0.9
+///                ("uncertainty_minus10"), controller gains and nominal model unchanged. A uniform
+///                factor cancels in thrust/mass, so a third plant ("uncertainty_adverse") has
+///                every parameter 10 % off in the harmful direction (ParameterScaling::adverse):
+///                thrust/weight falls by 18 % and the hover feed-forward is 22 % short.
 
 #include <Eigen/Core>
 #include <memory>
@@ -33,12 +36,12 @@ struct Scenario {
   Eigen::Vector3d start_position_m = Eigen::Vector3d::Zero();
   double duration_s = 0.0;
   Disturbances disturbances;
-  double parameter_scale = 1.0;  ///< applied to the plant only (QuadrotorParams::scaled)
+  ParameterScaling plant_scaling;  ///< applied to the plant only (QuadrotorParams::scaled)
 };
 
 /// "takeoff", "square", "disturbance", "uncertainty".
 std::vector<std::string> scenarioNames();
-/// The scenario(s) of one name ("uncertainty" gives the +10 % and −10 % plants); throws
+/// The scenario(s) of one name ("uncertainty" gives the +10 %, −10 % and adverse plants); throws
 /// std::invalid_argument for an unknown name.
 std::vector<Scenario> makeScenarios(const std::string& name);
 

@@ -4,8 +4,8 @@
 # Units as for the PID: ES and the model output are in N (altitude) or N·m (roll, pitch, yaw).
 # Outer loop (not BEL): a PID plus acceleration feed-forward giving the desired roll/pitch.
 controller: bel
-position_xy: {kp: 1.5, ki: 0.3, kd: 2.0, integral_limit_ms: 2.0, max_tilt_deg: 30}
-altitude: {k1: 16.0, k2: 0.5, k3: 5.0, k4: 16.0, k5: 0.5, k6: 5.0, kv: 0.002, kw: 0.001, integral_limit: 2.0}
-roll: {k1: 0.75, k2: 0.2, k3: 0.12, k4: 0.75, k5: 0.2, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}
-pitch: {k1: 0.75, k2: 0.2, k3: 0.12, k4: 0.75, k5: 0.2, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}
+position_xy: {kp: 4.0, ki: 0.3, kd: 5.0, integral_limit_ms: 2.0, max_tilt_deg: 30}
+altitude: {k1: 16.0, k2: 0.5, k3: 5.0, k4: 16.0, k5: 0.5, k6: 5.0, kv: 0.002, kw: 0.001, integral_limit: 4.0}
+roll: {k1: 2.0, k2: 0.2, k3: 0.3, k4: 2.0, k5: 0.2, k6: 0.3, kv: 0.2, kw: 1.0, integral_limit: 0.5}
+pitch: {k1: 2.0, k2: 0.2, k3: 0.3, k4: 2.0, k5: 0.2, k6: 0.3, kv: 0.2, kw: 1.0, integral_limit: 0.5}
 yaw: {k1: 0.3, k2: 0.05, k3: 0.12, k4: 0.3, k5: 0.05, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}

@@ -75,12 +75,17 @@ TEST(QuadrotorMomentSigns, EvenRotorsFasterYawPositive) {
 }
 
 TEST(QuadrotorParameters, ScalingChangesEveryPhysicalParameterButNotTheLimits) {
-  const QuadrotorParams p = test::os4().scaled(1.1);
+  const QuadrotorParams p = test::os4().scaled(ParameterScaling::uniform(1.1));
   EXPECT_DOUBLE_EQ(p.mass_kg, 1.1 * test::os4().mass_kg);
   EXPECT_DOUBLE_EQ(p.inertia_kgm2.z(), 1.1 * test::os4().inertia_kgm2.z());
   EXPECT_DOUBLE_EQ(p.thrust_factor, 1.1 * test::os4().thrust_factor);
   EXPECT_DOUBLE_EQ(p.motor_resistance_ohm, 1.1 * test::os4().motor_resistance_ohm);
   EXPECT_DOUBLE_EQ(p.rotor_speed_max_radps, test::os4().rotor_speed_max_radps);
+  const QuadrotorParams worse = test::os4().scaled(ParameterScaling::adverse(0.1));
+  const QuadrotorModel nominal_model(test::os4(), RotorModel::kFirstOrder);
+  const QuadrotorModel worse_model(worse, RotorModel::kFirstOrder);
+  EXPECT_NEAR(worse_model.hoverRotorSpeed() / nominal_model.hoverRotorSpeed(), std::sqrt(1.1 / 0.9), 1e-12);
+  EXPECT_DOUBLE_EQ(worse.arm_length_m, 0.9 * test::os4().arm_length_m);
 }
 
 }  // namespace
