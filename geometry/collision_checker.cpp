@@ -3,6 +3,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -127,9 +128,14 @@ bool CollisionChecker::pointFree(const Eigen::Vector3d& p, const QueryScope& sco
 ClearanceResult CollisionChecker::clearance(const Eigen::Vector3d& p,
                                             const QueryScope& scope) const {
   distance_queries_.fetch_add(1, std::memory_order_relaxed);
+  return nearest(p, scope, scope.time_s);
+}
+
+ClearanceResult CollisionChecker::nearest(const Eigen::Vector3d& p, const QueryScope& scope,
+                                          double time_s) const {
   ClearanceResult best;
   best.distance_m = scope.max_range_m;
-  anyObstacle(world_->impl(), scope, scope.time_s,
+  anyObstacle(world_->impl(), scope, time_s,
               [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
                 // An obstacle whose box is farther than the best so far cannot be nearer.
                 const double box_gap_m = solid.localBox().exteriorDistance(pose.inverse() * p) -
@@ -147,18 +153,30 @@ double CollisionChecker::segmentResolution() const { return 0.5 * body_.bounding
 std::optional<PathViolation> CollisionChecker::firstViolation(
     const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time_a_s, double time_b_s,
     const QueryScope& scope, std::size_t segment) const {
-  const int steps = static_cast<int>(std::ceil((b - a).norm() / segmentResolution()));
-  for (int i = 0; i <= steps; ++i) {
-    const double f = steps == 0 ? 0.0 : static_cast<double>(i) / steps;
+  const double length_m = (b - a).norm();
+  // With obstacles frozen along the segment, conservative advancement: a body with clearance
+  // c can move c in any direction without touching anything, so the next sample may be c
+  // ahead; never less than segmentResolution() ahead, which is the sampling guarantee.
+  const bool frozen = time_a_s == time_b_s;
+  double s_m = 0.0;
+  while (true) {
+    const double f = length_m > 0.0 ? s_m / length_m : 0.0;
     const Eigen::Vector3d p = a + f * (b - a);
+    const double time_s = time_a_s + f * (time_b_s - time_a_s);
     if (!world_->bounds().contains(p)) {
       return PathViolation{segment, p, PathViolation::Reason::kOutOfBounds};
     }
-    if (collides(p, scope, time_a_s + f * (time_b_s - time_a_s))) {
+    double step_m = segmentResolution();
+    if (frozen) {
+      const double clearance_m = nearest(p, scope, time_s).distance_m;
+      if (clearance_m <= 0.0) return PathViolation{segment, p, PathViolation::Reason::kCollision};
+      step_m = std::max(step_m, clearance_m);
+    } else if (collides(p, scope, time_s)) {
       return PathViolation{segment, p, PathViolation::Reason::kCollision};
     }
+    if (s_m >= length_m) return std::nullopt;
+    s_m = std::min(length_m, s_m + step_m);
   }
-  return std::nullopt;
 }
 
 bool CollisionChecker::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

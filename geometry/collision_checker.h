@@ -99,6 +99,8 @@ class CollisionChecker {
 
   /// Collision of the body centred at p, without counting (the public queries count).
   bool collides(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
+  /// Nearest obstacle at time_s, without counting.
+  ClearanceResult nearest(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
   /// First sample of a -> b (both ends included) that leaves free space; time runs linearly
   /// from time_a_s to time_b_s along the segment.
   std::optional<PathViolation> firstViolation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <thread>
 
 #include "temp_world.h"
@@ -144,6 +145,39 @@ TEST(CollisionCheckerShipped, SegmentThroughTheThinWallIsCaught) {
   EXPECT_LE(checker.segmentResolution(), 0.15 + 1e-12);
 }
 
+TEST(CollisionCheckerShipped, AFreeSegmentPenetratesNoMoreThanItsResolutionAllows) {
+  // Samples h apart can miss a convex corner by at most r - sqrt(r^2 - (h/2)^2); segmentFree
+  // skips ahead by the clearance, which must never let a deeper contact through. Checked at
+  // ten times the resolution.
+  const double r = 0.3;
+  for (const char* name : {"forest", "city", "maze"}) {
+    const auto world = World::load(testing::shippedWorld(name));
+    const CollisionChecker checker(world, RobotBody::sphere(r));
+    const double h = checker.segmentResolution();
+    const double max_missed_depth_m = r - std::sqrt(r * r - 0.25 * h * h);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto sample = [&] {
+      const Vector3d f(unit(rng), unit(rng), 0.1 + 0.8 * unit(rng));
+      return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
+    };
+    int free_segments = 0;
+    for (int i = 0; i < 300; ++i) {
+      const Vector3d a = sample();
+      const Vector3d b = a + 6.0 * (sample() - a).normalized();
+      if (!checker.segmentFree(a, b)) continue;
+      ++free_segments;
+      const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.1 * h)));
+      for (int k = 0; k <= steps; ++k) {
+        const Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
+        ASSERT_GE(checker.clearance(p).distance_m, -max_missed_depth_m - 1e-9)
+            << name << " segment " << i;
+      }
+    }
+    EXPECT_GT(free_segments, 20) << name;  // the property was exercised
+  }
+}
+
 TEST(CollisionCheckerShipped, PointInsideAClosedMeshIsNotFree) {
   // Inside a city block (a 4 m cube mesh) the robot touches no triangle, yet is not free.
   const auto world = World::load(testing::shippedWorld("city"));
@@ -178,8 +212,10 @@ TEST(CollisionCheckerShipped, ValidatePathReportsTheFirstViolation) {
   ASSERT_TRUE(violation);
   EXPECT_EQ(violation->segment, 1u);
   EXPECT_EQ(violation->reason, PathViolation::Reason::kCollision);
-  // First contact: the U's bottom wall at x = 12, less the robot radius.
-  EXPECT_NEAR(violation->point.x(), 12.0 - 0.3, checker.segmentResolution());
+  // First contact is at the U's bottom wall x = 12 less the robot radius; the reported sample
+  // lies at most one resolution past it.
+  EXPECT_GE(violation->point.x(), 12.0 - 0.3 - 1e-9);
+  EXPECT_LE(violation->point.x(), 12.0 - 0.3 + checker.segmentResolution() + 1e-9);
   const auto outside = checker.validatePath({q.start, Vector3d(9, 7, 6)});
   ASSERT_TRUE(outside);
   EXPECT_EQ(outside->reason, PathViolation::Reason::kOutOfBounds);
