@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planning/path_shortcut.h"
+#include "planning/route_follower.h"
 #include "planning/planner_params.h"
 
 namespace limbic {
@@ -17,50 +18,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-/// Position along a polyline route, tracked monotonically so that a route folding back on
-/// itself (out of a bug trap) is followed in order rather than short-circuited.
-class RouteFollower {
- public:
-  explicit RouteFollower(const Path& route) : route_(route) {}
-  RouteFollower(const RouteFollower&) = default;
-
-  /// Advances the progress index to the route vertex nearest p within a short window ahead and
-  /// returns the point `lookahead_m` further along the route.
-  Eigen::Vector3d carrot(const Eigen::Vector3d& p, double lookahead_m) {
-    const std::size_t window_end = std::min(route_.size(), progress_ + kWindow);
-    double best = (route_[progress_] - p).squaredNorm();
-    for (std::size_t i = progress_ + 1; i < window_end; ++i) {
-      const double d = (route_[i] - p).squaredNorm();
-      if (d <= best) {
-        best = d;
-        progress_ = i;
-      }
-    }
-    double remaining = lookahead_m;
-    for (std::size_t i = progress_; i + 1 < route_.size(); ++i) {
-      const double segment = (route_[i + 1] - route_[i]).norm();
-      if (segment >= remaining)
-        return route_[i] + (route_[i + 1] - route_[i]) * (remaining / segment);
-      remaining -= segment;
-    }
-    return route_.back();
-  }
-  const Eigen::Vector3d& current() const { return route_[progress_]; }
-  /// Route length from the current vertex to the goal.
-  double remainingLength() const {
-    double length = 0.0;
-    for (std::size_t i = progress_; i + 1 < route_.size(); ++i)
-      length += (route_[i + 1] - route_[i]).norm();
-    return length;
-  }
-  void advancePastCurrent() { progress_ = std::min(progress_ + 1, route_.size() - 1); }
-
- private:
-  static constexpr std::size_t kWindow = 12;
-  const Path& route_;
-  std::size_t progress_ = 0;
-};
 
 /// Distance from p (inside) to the nearest face of the bounds: the robot's centre must stay in.
 double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
@@ -87,14 +44,21 @@ void BelWaypointLearner::reset() {
 
 Eigen::Vector3d BelWaypointLearner::step(const Eigen::Vector3d& u_pf,
                                          const Eigen::Vector3d& upsilon,
-                                         const Eigen::Vector3d& effort_channel) {
-  // eq. 6.13 / 6.14, per axis, split into the three sensory channels of the unit.
+                                         const Eigen::Vector4d& effort,
+                                         const Eigen::Vector3d& brake_direction) {
+  // eqs. 6.13 / 6.14, per axis, split into the three sensory channels of the unit. The effort
+  // terms Σ K^i |U_i| act against the direction of travel: a straining controller brakes.
   const auto& s = gains_.k_si;
   const auto& e = gains_.k_es;
+  const Eigen::Vector4d magnitude = effort.cwiseAbs();
+  const double si_effort = s[0] * magnitude[0] + s[1] * magnitude[1] + s[2] * magnitude[2] +
+                           s[3] * magnitude[3];
+  const double es_effort = e[0] * magnitude[0] + e[1] * magnitude[1] + e[2] * magnitude[2] +
+                           e[3] * magnitude[3];
   Eigen::Vector3d u_bel;
   for (int a = 0; a < 3; ++a) {
-    const Eigen::Vector3d si(s[4] * u_pf[a], s[5] * upsilon[a], effort_channel[a]);
-    const double es = e[4] * u_pf[a] + e[5] * upsilon[a] + effort_channel[a];
+    const Eigen::Vector3d si(s[4] * u_pf[a], s[5] * upsilon[a], -si_effort * brake_direction[a]);
+    const double es = e[4] * u_pf[a] + e[5] * upsilon[a] - es_effort * brake_direction[a];
     u_bel[a] = units_[a].step(si, es);  // eq. 6.15, learning towards MO = ES (6.16)
   }
   return u_bel;
@@ -167,7 +131,7 @@ class OfflineSearch {
       return std::nullopt;
     }
     const Eigen::Vector3d u_pf = potentialField(p, problem_.goal, clearance, options_.gains);
-    const Eigen::Vector3d u_bel = learner_.step(u_pf, environmentInformation(p), Eigen::Vector3d::Zero());
+    const Eigen::Vector3d u_bel = learner_.step(u_pf, environmentInformation(p));
     const Eigen::Vector3d delta = clampNorm(options_.step_m * u_bel, options_.max_step_m);
     if (delta.squaredNorm() > 1e-12) moveBy(delta);  // weights start at 0: first steps learn
     return relieveStress();
@@ -208,26 +172,13 @@ class OfflineSearch {
     return std::nullopt;
   }
 
-  /// Coarse to fine: a coarse grid is cheap but its inflation closes narrow gaps, so only the
-  /// finest grid may call a goal unreachable.
   std::optional<PlannerStatus> buildRoute() {
-    for (const double cell_size_m : routeCellSizes()) {
-      NavigationGridOptions grid_options = options_.grid;
-      grid_options.cell_size_m = cell_size_m;
-      route_ = NavigationGrid(checker_, grid_options).route(path_.back(), problem_.goal);
-      checks_ += route_.collision_checks;
-      if (route_.status != RouteStatus::kNoRoute) break;
-    }
+    route_ = routeCoarseToFine(checker_, options_.grid, path_.back(), problem_.goal);
+    checks_ += route_.collision_checks;
     if (route_.status == RouteStatus::kNoRoute) return PlannerStatus::kInfeasible;
     if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
     follower_.emplace(route_.points);
     return std::nullopt;
-  }
-
-  std::vector<double> routeCellSizes() const {
-    if (options_.grid.cell_size_m > 0.0) return {options_.grid.cell_size_m};
-    const double radius_m = checker_.body().boundingRadius();
-    return {2.0 * radius_m, radius_m};
   }
 
   /// Distance still to go: straight to the goal before the route exists, along it after.

@@ -56,20 +56,17 @@ struct BelPlannerOptions {
   NavigationGridOptions grid;
 };
 
-/// Control efforts fed back by the low-level controller (online co-design), as deviations from
-/// hover: U1 − m g (N) and the moments U2..U4 (N·m).
-struct ControlEffortFeedback {
-  Eigen::Vector4d u = Eigen::Vector4d::Zero();
-};
-
 /// One BEL unit per axis over the three sensory channels; the reusable "brain" of the planner
 /// for both modes.
 class BelWaypointLearner {
  public:
   explicit BelWaypointLearner(const BelPlannerGains& gains);
   /// One iteration of Algorithm 5's high level: returns u_BEL (eq. 6.15) and learns.
+  /// `effort` is the controller's normalised U1..U4 deviation from hover (zero offline);
+  /// `brake_direction` the unit direction the waypoint last moved in.
   Eigen::Vector3d step(const Eigen::Vector3d& u_pf, const Eigen::Vector3d& upsilon,
-                       const Eigen::Vector3d& effort_channel);
+                       const Eigen::Vector4d& effort = Eigen::Vector4d::Zero(),
+                       const Eigen::Vector3d& brake_direction = Eigen::Vector3d::Zero());
   /// Theorem 8 condition held at every update so far.
   bool learningRatesStable() const;
   void reset();

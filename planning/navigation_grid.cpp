@@ -8,16 +8,6 @@
 namespace limbic {
 namespace {
 
-enum class CellState : std::uint8_t { kUnknown, kFree, kBlocked };
-
-constexpr std::int32_t kNoParent = -1;
-
-struct OpenEntry {
-  float f;
-  std::int32_t cell;
-  bool operator>(const OpenEntry& other) const { return f > other.f; }
-};
-
 /// The 26 neighbour offsets with their lengths in cells.
 struct Offsets {
   std::vector<Eigen::Vector3i> steps;
@@ -39,30 +29,209 @@ const Offsets& neighbourOffsets() {
 
 /// Cells within this many cells of the start (goal) may be joined to it by a checked segment.
 constexpr int kConnectRadiusCells = 2;
+/// Clearance queries look this many cells far: a larger ball certifies more cells per query,
+/// but marking it costs (2·reach + 1)³ cell visits and the query sees more obstacles.
+constexpr double kBallRangeCells = 4.0;
 
-/// Clearance queries look this many cells far; a larger free ball marks more cells per query
-/// but each query then sees more obstacles.
-constexpr double kBallRangeCells = 8.0;
+// Per-cell knowledge: a free ball's index (>= 0) or one of these.
+constexpr std::int32_t kUnknown = -1;
+constexpr std::int32_t kBlocked = -2;
+constexpr std::int32_t kAssumedFree = -3;  ///< outside the sensed region
+constexpr std::int32_t kFromStart = -1;     ///< parent of the seed cells
 
-/// Calls f on every in-grid cell of the cube of half-width `radius` around `c`.
-template <typename Inside, typename F>
-void forEachCellInCube(const Eigen::Vector3i& c, int radius, const Inside& inside, const F& f) {
-  for (int dx = -radius; dx <= radius; ++dx)
-    for (int dy = -radius; dy <= radius; ++dy)
-      for (int dz = -radius; dz <= radius; ++dz) {
-        const Eigen::Vector3i cell = c + Eigen::Vector3i(dx, dy, dz);
-        if (inside(cell)) f(cell);
-      }
-}
+/// A ball the body may be centred anywhere in: the centre's clearance certifies it.
+struct FreeBall {
+  Eigen::Vector3d centre;
+  double radius_m;
+  bool contains(const Eigen::Vector3d& p) const { return (p - centre).norm() < radius_m; }
+};
+
+struct OpenEntry {
+  float f;
+  float g;
+  std::int32_t cell;
+  std::int32_t parent;
+  bool operator>(const OpenEntry& other) const { return f > other.f; }
+};
 
 }  // namespace
+
+/// One route search; the scratch state of NavigationGrid::route.
+class GridSearch {
+ public:
+  GridSearch(const NavigationGrid& grid, const QueryScope& scope, const SensedRegion* sensed)
+      : grid_(grid),
+        checker_(grid.checker_),
+        scope_(scope),
+        sensed_(sensed),
+        knowledge_(grid.cellCount(), kUnknown),
+        best_g_(grid.cellCount(), std::numeric_limits<float>::infinity()),
+        parent_(grid.cellCount(), kFromStart),
+        closed_(grid.cellCount(), 0) {
+    ball_scope_ = scope;
+    ball_scope_.max_range_m = std::min(scope.max_range_m, kBallRangeCells * grid.cell_size_m_);
+  }
+
+  GridRoute run(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+    const auto start_cell = grid_.cellOf(start);
+    goal_cell_ = grid_.cellOf(goal);
+    goal_ = goal;
+    if (!start_cell || !goal_cell_) return std::move(result_);
+    seed(start, *start_cell);
+    while (!open_.empty()) {
+      const OpenEntry top = open_.top();
+      open_.pop();
+      if (!accept(top)) continue;
+      if (++result_.expanded_cells > grid_.options_.max_expansions) {
+        result_.status = RouteStatus::kBudgetExhausted;
+        return std::move(result_);
+      }
+      if (joinsGoal(top.cell)) return reconstruct(top.cell);
+      expand(top);
+    }
+    result_.status = RouteStatus::kNoRoute;
+    return std::move(result_);
+  }
+
+ private:
+  using Cell = NavigationGrid::Cell;
+
+  /// Seeds the cells near the start that a checked segment joins to it, nearest ring first.
+  void seed(const Eigen::Vector3d& start, const Cell& start_cell) {
+    for (int radius = 1; radius <= kConnectRadiusCells && open_.empty(); ++radius)
+      forEachCellWithin(start_cell, radius, [&](const Cell& c) {
+        const auto i = static_cast<std::int32_t>(grid_.index(c));
+        if (!cellFree(i) || !segmentFree(start, grid_.centre(c))) return;
+        const auto g = static_cast<float>((grid_.centre(c) - start).norm());
+        open_.push({g + heuristic(c), g, i, kFromStart});
+        best_g_[i] = std::min(best_g_[i], g);
+      });
+  }
+
+  /// Lazy A*: the cell and the move into it are checked when the entry is popped, so the open
+  /// list's frontier costs no queries. A blocked move leaves the cell open to other parents.
+  bool accept(const OpenEntry& entry) {
+    if (closed_[entry.cell] || !cellFree(entry.cell)) return false;
+    if (entry.parent != kFromStart && !moveFree(entry.parent, entry.cell)) {
+      if (best_g_[entry.cell] >= entry.g) best_g_[entry.cell] = std::numeric_limits<float>::infinity();
+      return false;
+    }
+    closed_[entry.cell] = 1;
+    parent_[entry.cell] = entry.parent;
+    return true;
+  }
+
+  void expand(const OpenEntry& entry) {
+    const Offsets& offsets = neighbourOffsets();
+    const Cell c = grid_.cellAt(static_cast<std::size_t>(entry.cell));
+    for (std::size_t k = 0; k < offsets.steps.size(); ++k) {
+      const Cell nb = c + offsets.steps[k];
+      if (!grid_.inside(nb)) continue;
+      const auto j = static_cast<std::int32_t>(grid_.index(nb));
+      if (closed_[j] || knowledge_[j] == kBlocked) continue;
+      const float g = entry.g + offsets.lengths[k] * static_cast<float>(grid_.cell_size_m_);
+      if (g < best_g_[j]) {
+        best_g_[j] = g;
+        open_.push({g + heuristic(nb), g, j, entry.cell});
+      }
+    }
+  }
+
+  /// Decides a cell with one clearance query and certifies the whole free ball around it.
+  bool cellFree(std::int32_t i) {
+    std::int32_t& known = knowledge_[i];
+    if (known != kUnknown) return known != kBlocked;
+    const Cell c = grid_.cellAt(static_cast<std::size_t>(i));
+    const Eigen::Vector3d p = grid_.centre(c);
+    if (sensed_ && !sensed_->contains(p)) {
+      known = kAssumedFree;
+      return true;
+    }
+    ++result_.collision_checks;
+    const ClearanceResult clearance = checker_.clearance(p, ball_scope_);
+    const double radius_m = clearance.found ? clearance.distance_m : ball_scope_.max_range_m;
+    if (radius_m <= 0.0 || !checker_.world().bounds().contains(p)) {
+      known = kBlocked;
+      return false;
+    }
+    const auto ball = static_cast<std::int32_t>(balls_.size());
+    balls_.push_back({p, radius_m});
+    const int reach = static_cast<int>(std::floor(radius_m / grid_.cell_size_m_));
+    forEachCellWithin(c, reach, [&](const Cell& x) {
+      std::int32_t& k = knowledge_[grid_.index(x)];
+      if (k == kUnknown && balls_[ball].contains(grid_.centre(x))) k = ball;
+    });
+    known = ball;
+    return true;
+  }
+
+  /// A move between two free cells: certified when one cell's ball holds both ends (the
+  /// segment then lies in the ball), checked with the geometry service otherwise.
+  bool moveFree(std::int32_t from, std::int32_t to) {
+    const std::int32_t a = knowledge_[from];
+    const std::int32_t b = knowledge_[to];
+    if (a == kAssumedFree || b == kAssumedFree) return true;  // optimistic outside the sensed
+    const Eigen::Vector3d pa = grid_.centre(grid_.cellAt(static_cast<std::size_t>(from)));
+    const Eigen::Vector3d pb = grid_.centre(grid_.cellAt(static_cast<std::size_t>(to)));
+    if (a == b || balls_[a].contains(pb) || balls_[b].contains(pa)) return true;
+    return segmentFree(pa, pb);
+  }
+
+  bool joinsGoal(std::int32_t i) {
+    const Cell c = grid_.cellAt(static_cast<std::size_t>(i));
+    return ((c - *goal_cell_).cwiseAbs().array() <= kConnectRadiusCells).all() &&
+           segmentFree(grid_.centre(c), goal_);
+  }
+
+  GridRoute reconstruct(std::int32_t last) {
+    for (std::int32_t i = last; i != kFromStart; i = parent_[i])
+      result_.points.push_back(grid_.centre(grid_.cellAt(static_cast<std::size_t>(i))));
+    std::reverse(result_.points.begin(), result_.points.end());
+    result_.points.push_back(goal_);
+    result_.status = RouteStatus::kFound;
+    return std::move(result_);
+  }
+
+  bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    ++result_.collision_checks;
+    return checker_.segmentFree(a, b, scope_);
+  }
+
+  float heuristic(const Cell& c) const {
+    return static_cast<float>(grid_.options_.heuristic_weight * (grid_.centre(c) - goal_).norm());
+  }
+
+  template <typename F>
+  void forEachCellWithin(const Cell& c, int radius, const F& f) const {
+    for (int dx = -radius; dx <= radius; ++dx)
+      for (int dy = -radius; dy <= radius; ++dy)
+        for (int dz = -radius; dz <= radius; ++dz) {
+          const Cell cell = c + Cell(dx, dy, dz);
+          if (grid_.inside(cell)) f(cell);
+        }
+  }
+
+  const NavigationGrid& grid_;
+  const CollisionChecker& checker_;
+  QueryScope scope_;
+  QueryScope ball_scope_;
+  const SensedRegion* sensed_;
+  std::optional<Cell> goal_cell_;
+  Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();
+  std::vector<std::int32_t> knowledge_;
+  std::vector<float> best_g_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint8_t> closed_;
+  std::vector<FreeBall> balls_;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
+  GridRoute result_;
+};
 
 NavigationGrid::NavigationGrid(const CollisionChecker& checker, NavigationGridOptions options)
     : checker_(checker),
       options_(options),
       cell_size_m_(options.cell_size_m > 0.0 ? options.cell_size_m
-                                             : checker.body().boundingRadius()),
-      inflation_m_(0.5 * std::sqrt(3.0) * cell_size_m_) {
+                                             : checker.body().boundingRadius()) {
   const Bounds& bounds = checker.world().bounds();
   origin_ = bounds.min;
   const Eigen::Vector3d cells = bounds.extent() / cell_size_m_;
@@ -86,115 +255,51 @@ std::size_t NavigationGrid::index(const Cell& c) const {
               static_cast<std::size_t>(dims_.y()) * static_cast<std::size_t>(c.z()));
 }
 
+NavigationGrid::Cell NavigationGrid::cellAt(std::size_t i) const {
+  const auto nx = static_cast<std::size_t>(dims_.x());
+  const auto ny = static_cast<std::size_t>(dims_.y());
+  return Cell(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny),
+              static_cast<int>(i / (nx * ny)));
+}
+
 bool NavigationGrid::inside(const Cell& c) const {
   return (c.array() >= 0).all() && (c.array() < dims_.array()).all();
 }
 
+void SensedRegion::observe(const Eigen::Vector3d& p) {
+  if (centres_.empty() || (centres_.back() - p).norm() >= spacing_m_) centres_.push_back(p);
+}
+
+bool SensedRegion::contains(const Eigen::Vector3d& p) const {
+  const double range_squared = range_m_ * range_m_;
+  return std::any_of(centres_.begin(), centres_.end(), [&](const Eigen::Vector3d& c) {
+    return (c - p).squaredNorm() <= range_squared;
+  });
+}
+
 GridRoute NavigationGrid::route(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                const QueryScope& scope) const {
-  GridRoute result;
-  const auto start_cell = cellOf(start);
-  const auto goal_cell = cellOf(goal);
-  if (!start_cell || !goal_cell) return result;
+                                const QueryScope& scope, const SensedRegion* sensed) const {
+  return GridSearch(*this, scope, sensed).run(start, goal);
+}
 
-  const std::size_t n = static_cast<std::size_t>(dims_.prod());
-  std::vector<CellState> state(n, CellState::kUnknown);
-  std::vector<float> g(n, std::numeric_limits<float>::infinity());
-  std::vector<std::int32_t> parent(n, kNoParent);
-  std::vector<bool> closed(n, false);
-
-  const auto segmentFree = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    ++result.collision_checks;
-    return checker_.segmentFree(a, b, scope);
-  };
-  // One clearance query decides a whole ball of cells: every cell centre within
-  // (clearance − inflation) of a free centre is free for the inflated body too.
-  QueryScope ball_scope = scope;
-  ball_scope.max_range_m = std::min(scope.max_range_m, kBallRangeCells * cell_size_m_);
-  const auto isFree = [&](const Cell& c) {
-    CellState& s = state[index(c)];
-    if (s != CellState::kUnknown) return s == CellState::kFree;
-    ++result.collision_checks;
-    const Eigen::Vector3d p = centre(c);
-    const ClearanceResult clearance = checker_.clearance(p, ball_scope);
-    const double free_m =
-        (clearance.found ? clearance.distance_m : ball_scope.max_range_m) - inflation_m_;
-    if (free_m <= 0.0 || !checker_.world().bounds().contains(p)) {
-      s = CellState::kBlocked;
-      return false;
-    }
-    const int reach = static_cast<int>(std::floor(free_m / cell_size_m_));
-    forEachCellInCube(c, reach, [&](const Cell& x) { return inside(x); }, [&](const Cell& x) {
-      if ((centre(x) - p).norm() < free_m) state[index(x)] = CellState::kFree;
-    });
-    s = CellState::kFree;
-    return true;
-  };
-  const auto heuristic = [&](const Cell& c) {
-    return static_cast<float>(options_.heuristic_weight * (centre(c) - goal).norm());
-  };
-  const auto forEachCellWithin = [&](const Cell& c, int radius, const auto& f) {
-    forEachCellInCube(c, radius, [&](const Cell& x) { return inside(x); }, f);
-  };
-  const auto cellFromIndex = [&](std::int32_t i) {
-    const int x = i % dims_.x();
-    const int y = (i / dims_.x()) % dims_.y();
-    const int z = i / (dims_.x() * dims_.y());
-    return Cell(x, y, z);
-  };
-
-  // Seed the search with the cells near the start that a checked segment joins to it, trying
-  // the nearest ring first: a cell centre may be blocked by the inflation where the start is not.
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
-  for (int radius = 1; radius <= kConnectRadiusCells && open.empty(); ++radius)
-    forEachCellWithin(*start_cell, radius, [&](const Cell& s) {
-      if (!isFree(s) || !segmentFree(start, centre(s))) return;
-      const auto i = static_cast<std::int32_t>(index(s));
-      g[i] = static_cast<float>((centre(s) - start).norm());
-      open.push({g[i] + heuristic(s), i});
-    });
-  const auto joinsGoal = [&](const Cell& c) {
-    return ((c - *goal_cell).cwiseAbs().array() <= kConnectRadiusCells).all() &&
-           segmentFree(centre(c), goal);
-  };
-
-  const Offsets& offsets = neighbourOffsets();
-  while (!open.empty()) {
-    const OpenEntry top = open.top();
-    open.pop();
-    if (closed[top.cell]) continue;
-    closed[top.cell] = true;
-    const Cell c = cellFromIndex(top.cell);
-    // Lazy A*: a cell is checked when it is popped, not when it is pushed, so the open list's
-    // frontier costs no collision checks.
-    if (!isFree(c)) continue;
-    if (++result.expanded_cells > options_.max_expansions) {
-      result.status = RouteStatus::kBudgetExhausted;
-      return result;
-    }
-    if (joinsGoal(c)) {
-      for (std::int32_t i = top.cell; i != kNoParent; i = parent[i])
-        result.points.push_back(centre(cellFromIndex(i)));
-      std::reverse(result.points.begin(), result.points.end());
-      result.points.push_back(goal);
-      result.status = RouteStatus::kFound;
-      return result;
-    }
-    for (std::size_t k = 0; k < offsets.steps.size(); ++k) {
-      const Cell nb = c + offsets.steps[k];
-      if (!inside(nb)) continue;
-      const auto j = static_cast<std::int32_t>(index(nb));
-      if (closed[j] || state[j] == CellState::kBlocked) continue;
-      const float cost = g[top.cell] + offsets.lengths[k] * static_cast<float>(cell_size_m_);
-      if (cost < g[j]) {
-        g[j] = cost;
-        parent[j] = top.cell;
-        open.push({cost + heuristic(nb), j});
-      }
-    }
+GridRoute routeCoarseToFine(const CollisionChecker& checker, const NavigationGridOptions& options,
+                            const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                            const QueryScope& scope, const SensedRegion* sensed) {
+  const double radius_m = checker.body().boundingRadius();
+  const std::vector<double> cell_sizes_m =
+      options.cell_size_m > 0.0 ? std::vector<double>{options.cell_size_m}
+                                : std::vector<double>{2.0 * radius_m, radius_m};
+  GridRoute route;
+  std::uint64_t checks = 0;
+  for (const double cell_size_m : cell_sizes_m) {
+    NavigationGridOptions level = options;
+    level.cell_size_m = cell_size_m;
+    route = NavigationGrid(checker, level).route(start, goal, scope, sensed);
+    checks += route.collision_checks;
+    if (route.status != RouteStatus::kNoRoute) break;
   }
-  result.status = RouteStatus::kNoRoute;
-  return result;
+  route.collision_checks = checks;
+  return route;
 }
 
 }  // namespace limbic

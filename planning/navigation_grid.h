@@ -37,34 +37,64 @@ struct GridRoute {
   std::uint64_t collision_checks = 0;  ///< clearance and segment queries of this search
 };
 
-/// A cell is free when the robot body inflated by half a cell diagonal is free at its centre.
-/// Invariant this buys: every straight move between two free neighbouring cells is collision-free
-/// for the real body (each point of the move lies within half a diagonal of one of its ends), so
-/// the route itself is a valid path, not only a hint.
+/// What an online planner has sensed: the union of balls of the sensing range around the
+/// positions it has been at. Outside it the navigation route assumes free space (optimism
+/// under uncertainty: the route is replanned as more is sensed).
+class SensedRegion {
+ public:
+  /// A new ball is recorded each time the position moves `spacing_m` from the last one.
+  SensedRegion(double range_m, double spacing_m) : range_m_(range_m), spacing_m_(spacing_m) {}
+  void observe(const Eigen::Vector3d& p);
+  bool contains(const Eigen::Vector3d& p) const;
+  double range() const { return range_m_; }
+
+ private:
+  double range_m_;
+  double spacing_m_;
+  std::vector<Eigen::Vector3d> centres_;
+};
+
+/// Lazy weighted A* over the cell centres of a grid spanning the world bounds, 26-connected.
+/// A cell is free when the robot body is free at its centre, a move between cells when its
+/// segment is free. Both are decided lazily and mostly without a query of their own: one
+/// clearance query at a centre certifies the whole ball of that clearance, every centre in it
+/// and every move inside it (the body centred anywhere in the ball is free). A move that no
+/// ball certifies is checked with the geometry service when A* first wants it, so the route is
+/// a valid path, not only a hint.
 class NavigationGrid {
  public:
   NavigationGrid(const CollisionChecker& checker, NavigationGridOptions options = {});
 
   /// Route from start to goal through free cells; start and goal are joined to their cells by
-  /// checked segments. Deterministic.
+  /// checked segments. With `sensed`, cells outside the sensed region are assumed free.
+  /// Deterministic.
   GridRoute route(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                  const QueryScope& scope = {}) const;
+                  const QueryScope& scope = {}, const SensedRegion* sensed = nullptr) const;
 
   double cellSize() const { return cell_size_m_; }
 
  private:
+  friend class GridSearch;
   using Cell = Eigen::Vector3i;
   std::optional<Cell> cellOf(const Eigen::Vector3d& p) const;
   Eigen::Vector3d centre(const Cell& c) const;
   std::size_t index(const Cell& c) const;
+  Cell cellAt(std::size_t index) const;
   bool inside(const Cell& c) const;
+  std::size_t cellCount() const { return static_cast<std::size_t>(dims_.prod()); }
 
   const CollisionChecker& checker_;
   NavigationGridOptions options_;
   double cell_size_m_;
-  double inflation_m_;  ///< half a cell diagonal
   Eigen::Vector3d origin_;
   Eigen::Vector3i dims_;
 };
+
+/// Coarse to fine: a grid of twice the robot radius first (cheap, but its inflation closes
+/// narrow gaps), then one of the radius, which alone may call the goal unreachable. A cell size
+/// given in `options` is used alone.
+GridRoute routeCoarseToFine(const CollisionChecker& checker, const NavigationGridOptions& options,
+                            const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                            const QueryScope& scope = {}, const SensedRegion* sensed = nullptr);
 
 }  // namespace limbic

@@ -1,0 +1,205 @@
+#include "planning/codesign.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "planning/route_follower.h"
+
+namespace limbic {
+namespace {
+
+Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
+  const double n = v.norm();
+  return n > 1e-12 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
+  const double n = v.norm();
+  return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
+}
+
+double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
+  return std::min((p - bounds.min).minCoeff(), (bounds.max - p).minCoeff());
+}
+
+/// Distance from p to the segment a-b.
+double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                         const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double length_squared = ab.squaredNorm();
+  const double t = length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0)
+                                        : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+double distanceToPolyline(const Eigen::Vector3d& p, const Path& path) {
+  if (path.size() == 1) return (path.front() - p).norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    best = std::min(best, distanceToSegment(p, path[i], path[i + 1]));
+  return best;
+}
+
+/// The controller's U1..U4 as dimensionless deviations from hover: thrust over weight, moments
+/// over the moment one rotor's hover thrust makes at the arm.
+Eigen::Vector4d normalisedEffort(const ControlInput& u, const QuadrotorParams& params) {
+  const double weight_n = params.mass_kg * params.gravity_mps2;
+  const double moment_nm = 0.25 * weight_n * params.arm_length_m;
+  return {(u[0] - weight_n) / weight_n, u[1] / moment_nm, u[2] / moment_nm, u[3] / moment_nm};
+}
+
+bool attitudeDiverged(const QuadrotorState& state) {
+  constexpr double kMaxTilt_rad = 60.0 * M_PI / 180.0;
+  return !state.x.allFinite() || std::abs(state.euler()[0]) > kMaxTilt_rad ||
+         std::abs(state.euler()[1]) > kMaxTilt_rad;
+}
+
+}  // namespace
+
+OnlineBelPlanner::OnlineBelPlanner(std::shared_ptr<const World> world, double robot_radius_m,
+                                   const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                   const CoDesignOptions& options)
+    : options_(options),
+      checker_(std::move(world), RobotBody::sphere(robot_radius_m + options.safety_margin_m)),
+      goal_(goal),
+      waypoint_(start),
+      learner_(options.gains),
+      sensed_(options.sensing_range_m, 0.5 * options.sensing_range_m) {
+  if (!(options.sensing_range_m > 0.0) || !(options.cruise_speed_mps > 0.0) ||
+      !(options.leash_m > 0.0) || options.safety_margin_m < 0.0)
+    throw std::invalid_argument(
+        "co-design: sensing range, cruise speed and leash must be positive, margin >= 0");
+}
+
+void OnlineBelPlanner::refreshRoute(double time_s) {
+  last_replan_s_ = time_s;
+  ++replans_;
+  QueryScope static_scope;
+  static_scope.include_moving = false;  // moving obstacles are not mapped: they move
+  const GridRoute route =
+      routeCoarseToFine(checker_, options_.grid, waypoint_, goal_, static_scope, &sensed_);
+  if (route.status == RouteStatus::kFound) {
+    follower_.emplace(route.points);
+  } else if (route.status == RouteStatus::kNoRoute) {
+    // With unsensed space assumed free, no route means the sensed obstacles enclose the goal
+    // or the waypoint: a proof, not a guess.
+    reachable_ = false;
+  }
+}
+
+Eigen::Vector3d OnlineBelPlanner::environmentInformation() {
+  if (!follower_) return unitOrZero(goal_ - waypoint_);
+  return unitOrZero(follower_->carrot(waypoint_, options_.lookahead_m) - waypoint_);
+}
+
+double OnlineBelPlanner::freeRadius(const ClearanceResult& clearance) const {
+  const double sensed_free = clearance.found ? clearance.distance_m : options_.sensing_range_m;
+  return std::min(sensed_free, distanceToBoundary(checker_.world().bounds(), waypoint_));
+}
+
+const Eigen::Vector3d& OnlineBelPlanner::step(double time_s, double dt_s,
+                                              const Eigen::Vector3d& vehicle_m,
+                                              const ControlInput& effort_deviation) {
+  sensed_.observe(vehicle_m);
+  if (time_s - last_replan_s_ >= options_.replan_period_s) refreshRoute(time_s);
+
+  QueryScope scope;
+  scope.time_s = time_s;
+  scope.max_range_m = options_.sensing_range_m;
+  const ClearanceResult clearance = checker_.clearance(waypoint_, scope);
+  const Eigen::Vector3d u_pf = potentialField(waypoint_, goal_, clearance, options_.gains);
+  const Eigen::Vector3d u_bel =
+      learner_.step(u_pf, environmentInformation(),
+                    options_.effort_brake_gain * effort_deviation, last_direction_);
+
+  const double max_move_m = options_.cruise_speed_mps * dt_s;
+  // A moving obstacle that reached the waypoint is backed away from, whatever the BEL output.
+  const bool escaping = clearance.found && clearance.distance_m <= 0.0;
+  const Eigen::Vector3d delta =
+      escaping ? Eigen::Vector3d(max_move_m * clearance.direction)
+               : clampNorm(options_.cruise_speed_mps * dt_s * u_bel, max_move_m);
+  const Eigen::Vector3d next = waypoint_ + delta;
+  const double lead_m = (next - vehicle_m).norm();
+  const bool within_leash =
+      lead_m <= options_.leash_m || lead_m < (waypoint_ - vehicle_m).norm();
+  const bool free = escaping ? checker_.world().bounds().contains(next)
+                             : delta.norm() < freeRadius(clearance) ||
+                                   checker_.segmentFree(waypoint_, next, scope);
+  if (within_leash && free && delta.squaredNorm() > 0.0) {
+    last_direction_ = unitOrZero(delta);
+    waypoint_ = next;
+  }
+  return waypoint_;
+}
+
+CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radius_m,
+                           const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                           const Controller& controller, const QuadrotorParams& nominal,
+                           const CoDesignOptions& options) {
+  const CollisionChecker body_checker(world, RobotBody::sphere(robot_radius_m));
+  if (!body_checker.pointFree(start)) throw std::invalid_argument("co-design: start is not free");
+  if (!body_checker.pointFree(goal)) throw std::invalid_argument("co-design: goal is not free");
+
+  ClosedLoopSimulator sim(nominal, nominal, controller.clone(), options.simulation);
+  sim.reset(hoverState(sim.plant(), start));
+  OnlineBelPlanner planner(world, robot_radius_m, start, goal, options);
+
+  CoDesignResult result;
+  result.controller = controller.name();
+  result.time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
+  result.planned.push_back(start);
+  const double dt_s = sim.controlPeriod_s();
+  Eigen::Vector3d previous_waypoint = start;
+  while (sim.time_s() < options.max_flight_time_s && planner.goalReachable()) {
+    const QuadrotorState& state = sim.state();
+    const Eigen::Vector3d& waypoint =
+        planner.step(sim.time_s(), dt_s, state.position(),
+                     normalisedEffort(sim.desiredInput(), nominal));
+    ReferenceSample reference;
+    reference.position_m = waypoint;
+    reference.velocity_mps = (waypoint - previous_waypoint) / dt_s;
+    if ((waypoint - result.planned.back()).norm() > 0.01) result.planned.push_back(waypoint);
+    previous_waypoint = waypoint;
+
+    sim.step(reference);
+    const QuadrotorState& flown = sim.state();
+    result.log.push_back({sim.time_s(), waypoint, flown.position(), flown.euler(),
+                          sim.desiredInput()});
+    result.control_effort += sim.desiredInput().squaredNorm() * dt_s;
+    if (attitudeDiverged(flown)) break;
+    if ((flown.position() - goal).norm() <= options.goal_tolerance_m &&
+        flown.velocity().norm() <= options.settle_speed_mps) {
+      result.time_to_goal_s = sim.time_s();
+      break;
+    }
+  }
+  result.route_replans = planner.routeReplans();
+  result.sim_steps = sim.physicsSteps();
+
+  // The flown body, checked against the world at the time of flight.
+  std::vector<Eigen::Vector3d> positions{start};
+  std::vector<double> times{0.0};
+  for (const CoDesignSample& s : result.log) {
+    positions.push_back(s.position_m);
+    times.push_back(s.time_s);
+  }
+  result.first_collision = body_checker.validateTrajectory(positions, times);
+  result.collided = result.first_collision.has_value();
+  result.min_clearance_m = std::numeric_limits<double>::infinity();
+  double squared_error_sum = 0.0;
+  for (const CoDesignSample& s : result.log) {
+    QueryScope at_flight_time;
+    at_flight_time.time_s = s.time_s;
+    result.min_clearance_m = std::min(result.min_clearance_m,
+                                      body_checker.clearance(s.position_m, at_flight_time).distance_m);
+    squared_error_sum += std::pow(distanceToPolyline(s.position_m, result.planned), 2);
+  }
+  result.rmse_to_path_m =
+      result.log.empty() ? 0.0 : std::sqrt(squared_error_sum / static_cast<double>(result.log.size()));
+  result.success = std::isfinite(result.time_to_goal_s) && !result.collided;
+  return result;
+}
+
+}  // namespace limbic
