@@ -8,6 +8,7 @@ add_library(limbic_planning
   bel_planner.cpp
   navigation_grid.cpp
   path_shortcut.cpp
+  codesign.cpp
   # --- metrics, comparison harness, benchmark logs, regression suite ---
   path_metrics.cpp
   plan_output.cpp
