@@ -6,15 +6,19 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace limbic::testing {
 
-/// A fresh directory per test; files written into it are removed with it.
+/// A fresh directory per test (and per process, so that parallel runs from several build
+/// directories do not share it); files written into it are removed with it.
 class TempWorldDir {
  public:
   TempWorldDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::temp_directory_path() /
-           ("limbic_" + std::string(info->test_suite_name()) + "_" + info->name());
+           ("limbic_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" +
+            info->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
