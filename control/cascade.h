@@ -26,7 +26,8 @@ struct ErrorTerms {
   double rate = 0.0;
 };
 
-/// Integrates one axis error with a clamp on |∫e| (anti-windup under rotor saturation).
+/// Integrates one axis error with a clamp on |∫e| (anti-windup under rotor saturation); an
+/// integral limit of 0 turns the integral off.
 class AxisError {
  public:
   explicit AxisError(double integral_limit = 0.0) : integral_limit_(integral_limit) {}

@@ -25,31 +25,34 @@ WaypointReference::WaypointReference(std::vector<Eigen::Vector3d> waypoints_m, d
   }
   leg_start_times_s_.push_back(start_time_s);
   for (std::size_t i = 0; i + 1 < waypoints_m_.size(); ++i) {
-    const double length_m = (waypoints_m_[i + 1] - waypoints_m_[i]).norm();
-    leg_start_times_s_.push_back(leg_start_times_s_.back() + legDuration(length_m));
+    legs_.push_back(makeLeg(waypoints_m_[i], waypoints_m_[i + 1]));
+    leg_start_times_s_.push_back(leg_start_times_s_.back() + legs_.back().duration_s);
   }
 }
 
-double WaypointReference::legDuration(double length_m) const {
-  const double cruise_speed = std::min(speed_mps_, std::sqrt(length_m * acceleration_mps2_));
-  if (cruise_speed <= 0.0) return 0.0;
-  // Two ramps of v/a each, and the cruise part at v.
-  const double ramp_distance = cruise_speed * cruise_speed / acceleration_mps2_;
-  return cruise_speed / acceleration_mps2_ + (length_m - ramp_distance) / cruise_speed + cruise_speed / acceleration_mps2_;
+WaypointReference::Leg WaypointReference::makeLeg(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  Leg leg;
+  leg.length_m = (to - from).norm();
+  if (leg.length_m <= 0.0) return leg;
+  leg.direction = (to - from) / leg.length_m;
+  // A triangular profile when the leg is too short to reach the speed: v_peak = sqrt(L·a).
+  leg.cruise_speed_mps = std::min(speed_mps_, std::sqrt(leg.length_m * acceleration_mps2_));
+  // Two ramps of v/a each (covering v²/a together) and the cruise at v.
+  const double ramp_time_s = leg.cruise_speed_mps / acceleration_mps2_;
+  const double ramp_distance_m = leg.cruise_speed_mps * ramp_time_s;
+  leg.duration_s = 2.0 * ramp_time_s + (leg.length_m - ramp_distance_m) / leg.cruise_speed_mps;
+  return leg;
 }
 
-WaypointReference::LegProgress WaypointReference::progress(std::size_t leg, double t) const {
-  const double length_m = (waypoints_m_[leg + 1] - waypoints_m_[leg]).norm();
-  const double duration = leg_start_times_s_[leg + 1] - leg_start_times_s_[leg];
+WaypointReference::LegProgress WaypointReference::progress(const Leg& leg, double t) const {
   const double a = acceleration_mps2_;
-  const double cruise_speed = std::min(speed_mps_, std::sqrt(length_m * a));
-  const double ramp_time = cruise_speed / a;
+  const double ramp_time = leg.cruise_speed_mps / a;
   if (t < ramp_time) return {0.5 * a * t * t, a * t, a};
-  if (t > duration - ramp_time) {
-    const double to_go = duration - t;
-    return {length_m - 0.5 * a * to_go * to_go, a * to_go, -a};
+  if (t > leg.duration_s - ramp_time) {
+    const double to_go = leg.duration_s - t;
+    return {leg.length_m - 0.5 * a * to_go * to_go, a * to_go, -a};
   }
-  return {0.5 * a * ramp_time * ramp_time + cruise_speed * (t - ramp_time), cruise_speed, 0.0};
+  return {0.5 * a * ramp_time * ramp_time + leg.cruise_speed_mps * (t - ramp_time), leg.cruise_speed_mps, 0.0};
 }
 
 ReferenceSample WaypointReference::sample(double time_s) const {
@@ -65,14 +68,12 @@ ReferenceSample WaypointReference::sample(double time_s) const {
   }
   // Legs are few (the square has 7); upper_bound finds the leg in O(log n).
   const auto it = std::upper_bound(leg_start_times_s_.begin(), leg_start_times_s_.end(), time_s);
-  const std::size_t leg = static_cast<std::size_t>(it - leg_start_times_s_.begin()) - 1;
-  const Eigen::Vector3d delta = waypoints_m_[leg + 1] - waypoints_m_[leg];
-  const double length_m = delta.norm();
-  const Eigen::Vector3d direction = length_m > 0.0 ? Eigen::Vector3d(delta / length_m) : Eigen::Vector3d::Zero();
-  const LegProgress p = progress(leg, time_s - leg_start_times_s_[leg]);
-  s.position_m = waypoints_m_[leg] + p.distance_m * direction;
-  s.velocity_mps = p.speed_mps * direction;
-  s.acceleration_mps2 = p.acceleration_mps2 * direction;
+  const std::size_t i = static_cast<std::size_t>(it - leg_start_times_s_.begin()) - 1;
+  const Leg& leg = legs_[i];
+  const LegProgress p = progress(leg, time_s - leg_start_times_s_[i]);
+  s.position_m = waypoints_m_[i] + p.distance_m * leg.direction;
+  s.velocity_mps = p.speed_mps * leg.direction;
+  s.acceleration_mps2 = p.acceleration_mps2 * leg.direction;
   return s;
 }
 

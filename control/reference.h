@@ -51,14 +51,22 @@ class WaypointReference final : public Reference {
   const std::vector<Eigen::Vector3d>& waypoints() const { return waypoints_m_; }
 
  private:
+  /// One straight leg's speed profile: ramp up, cruise, ramp down.
+  struct Leg {
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit vector (zero for a null leg)
+    double length_m = 0.0;
+    double cruise_speed_mps = 0.0;  ///< below speed_mps on legs too short to reach it
+    double duration_s = 0.0;
+  };
   /// Distance, speed and acceleration along one leg `t` seconds after its start.
   struct LegProgress {
     double distance_m, speed_mps, acceleration_mps2;
   };
-  LegProgress progress(std::size_t leg, double t) const;
-  double legDuration(double length_m) const;
+  Leg makeLeg(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  LegProgress progress(const Leg& leg, double t) const;
 
   std::vector<Eigen::Vector3d> waypoints_m_;
+  std::vector<Leg> legs_;
   std::vector<double> leg_start_times_s_;  ///< one more entry than legs: the last is the end time
   double speed_mps_;
   double acceleration_mps2_;
