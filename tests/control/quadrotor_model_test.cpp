@@ -74,6 +74,20 @@ TEST(QuadrotorMomentSigns, EvenRotorsFasterYawPositive) {
   EXPECT_NEAR(s.bodyRates().head<2>().norm(), 0.0, 1e-9);
 }
 
+TEST(QuadrotorMotors, HoverPowerFollowsTheDcMotorEquations) {
+  const QuadrotorParams& p = test::os4();
+  const QuadrotorModel plant(p, RotorModel::kDcMotor);
+  const QuadrotorState hover = hoverState(plant, Eigen::Vector3d::Zero());
+  const Eigen::Vector4d voltages = plant.rotorCommandFor(hover.rotorSpeeds());
+  // Steady state of eq. 6.3: motor torque through the gearbox equals the rotor drag d·Ω².
+  const double omega = plant.hoverRotorSpeed();
+  const double current_a = (voltages[0] - p.motor_back_emf_vs * p.gear_ratio * omega) / p.motor_resistance_ohm;
+  EXPECT_NEAR(p.gear_efficiency * p.gear_ratio * p.motor_torque_nm_per_a * current_a, p.drag_factor * omega * omega, 1e-12);
+  EXPECT_NEAR(plant.motorPower(hover, voltages), 4.0 * voltages[0] * current_a, 1e-9);
+  EXPECT_GT(voltages[0], 0.0);
+  EXPECT_LT(voltages[0], p.motor_voltage_max_v);
+}
+
 TEST(QuadrotorParameters, ScalingChangesEveryPhysicalParameterButNotTheLimits) {
   const QuadrotorParams p = test::os4().scaled(ParameterScaling::uniform(1.1));
   EXPECT_DOUBLE_EQ(p.mass_kg, 1.1 * test::os4().mass_kg);

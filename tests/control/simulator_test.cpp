@@ -1,6 +1,8 @@
 // The closed-loop simulator: determinism, rate checks, seeded noise and wind.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "control/simulator.h"
 #include "fixtures.h"
 
@@ -47,6 +49,34 @@ TEST(ClosedLoopSimulator, ConstantWindIsRejectedByTheIntegrators) {
     EXPECT_GT(result.metrics.max_attitude_deg, 1.0) << name;  // it had to lean into the wind
     EXPECT_LT((result.log.back().state.position() - Eigen::Vector3d(1.0, 0.0, 1.0)).norm(), 0.05) << name;
   }
+}
+
+TEST(ClosedLoopSimulator, GustingWindKeepsTheHoverBounded) {
+  Scenario gusty = makeScenarios("takeoff").front();
+  gusty.disturbances.wind.gust_amplitude_n = {0.3, 0.3, 0.2};
+  gusty.disturbances.wind.gust_period_s = 2.0;
+  EXPECT_NEAR(gusty.disturbances.at(0.5).force_n.x(), 0.3, 1e-12);  // sin(π/2) at a quarter period
+  for (const std::string& name : controllerNames()) {
+    const FlightResult result = runScenario(gusty, *test::defaultController(name), test::os4());
+    EXPECT_TRUE(result.metrics.stable) << name;
+    double late_error_m = 0.0;
+    for (const FlightSample& s : result.log) {
+      if (s.time_s > 5.0) late_error_m = std::max(late_error_m, (s.state.position() - Eigen::Vector3d(1.0, 0.0, 1.0)).norm());
+    }
+    // A ±0.3 N gust is ±0.46 m/s² on 0.65 kg; through the outer loop's kp = 4 1/s² that is a
+    // quasi-static offset of about 0.12 m per axis at most.
+    EXPECT_GT(late_error_m, 0.005) << name;
+    EXPECT_LT(late_error_m, 0.25) << name;
+  }
+}
+
+TEST(ClosedLoopSimulator, FirstOrderRotorsReportNoElectricalEnergy) {
+  RunOptions options;
+  options.simulation.rotor_model = RotorModel::kFirstOrder;
+  const FlightResult result = runScenario(makeScenarios("takeoff").front(), *test::defaultController("bel"), test::os4(), options);
+  EXPECT_TRUE(result.metrics.stable);
+  EXPECT_TRUE(std::isnan(result.metrics.energy_j));
+  EXPECT_GT(test::fly("takeoff", "bel").metrics.energy_j, 0.0);
 }
 
 }  // namespace
