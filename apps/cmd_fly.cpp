@@ -2,10 +2,13 @@
 // and writes trajectory.csv, summary.json, plots and (for several runs) a comparison table.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,22 +49,22 @@ std::vector<std::string> splitCommaList(const std::string& list) {
 /// One controller per requested name: the gains file that names it, else the shipped default.
 std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& options,
                                                          const QuadrotorParams& nominal) {
-  std::vector<ControllerGains> files;
-  for (const std::string& path : options.gains_files) files.push_back(loadControllerGains(path));
-  std::vector<std::unique_ptr<Controller>> controllers;
-  for (const std::string& name : splitCommaList(options.controllers)) {
-    ControllerGains gains;
-    for (const ControllerGains& file : files) {
-      if (file.controller == name) gains = file;
+  const std::vector<std::string> names = splitCommaList(options.controllers);
+  if (names.empty()) throw std::invalid_argument("--controller: no controller given");
+  std::map<std::string, ControllerGains> gains_by_name;
+  for (const std::string& path : options.gains_files) {
+    ControllerGains gains = loadControllerGains(path);
+    if (std::find(names.begin(), names.end(), gains.controller) == names.end()) {
+      throw std::invalid_argument(path + ": gains for '" + gains.controller + "', which --controller does not fly");
     }
-    controllers.push_back(makeController(gains.controller.empty() ? defaultControllerGains(name) : gains, nominal));
+    gains_by_name[gains.controller] = std::move(gains);
   }
-  for (const ControllerGains& file : files) {
-    bool used = false;
-    for (const auto& controller : controllers) used = used || controller->name() == file.controller;
-    if (!used) throw std::invalid_argument(file.source + ": gains for '" + file.controller + "', which --controller does not fly");
+  std::vector<std::unique_ptr<Controller>> controllers;
+  for (const std::string& name : names) {
+    const auto file = gains_by_name.find(name);
+    controllers.push_back(
+        makeController(file != gains_by_name.end() ? file->second : defaultControllerGains(name), nominal));
   }
-  if (controllers.empty()) throw std::invalid_argument("--controller: no controller given");
   return controllers;
 }
 
