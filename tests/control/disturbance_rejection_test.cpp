@@ -40,6 +40,21 @@ TEST_P(DisturbanceRejectionTest, PitchReturnsWithinOneDegreeBeforeTheNextCorner)
   EXPECT_LT(result.metrics.max_attitude_deg, 30.0);
 }
 
+TEST_P(DisturbanceRejectionTest, PitchReturnsWithinOneDegreeAfterAKickInHover) {
+  // In hover right after take-off BELBIC's pitch unit has never seen an error, so its weights
+  // are still 0: the kick meets an unlearned unit. It must still recover in bounded time.
+  Scenario hover = makeScenarios("takeoff").front();
+  hover.duration_s = 15.0;
+  WrenchPulse kick = makeScenarios("disturbance").front().disturbances.pulses.at(0);
+  kick.start_s = 5.0;
+  hover.disturbances.pulses = {kick};
+  const FlightResult result = runScenario(hover, *test::defaultController(GetParam()), test::os4());
+  ASSERT_TRUE(result.metrics.stable);
+  const double kick_end_s = kick.start_s + kick.duration_s;
+  EXPECT_GT(maxPitchDeg(result, kick.start_s, kick_end_s + kRecoveryTimeS), 5.0);
+  EXPECT_LT(maxPitchDeg(result, kick_end_s + kRecoveryTimeS, hover.duration_s), 1.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Controllers, DisturbanceRejectionTest, ::testing::ValuesIn(controllerNames()));
 
 }  // namespace
