@@ -73,7 +73,8 @@ void printTable(const CompareResults& results) {
               << formatMedian(s.smoothness_rad, 2)
               << formatMedian(s.collision_checks, 0) << '\n';
   }
-  std::cout << std::setprecision(2) << "wall time " << results.wall_time_s << " s with "
+  std::cout << std::fixed << std::setprecision(1) << "wall time " << results.wall_time_s
+            << " s with "
             << results.config.jobs << " job(s)\n";
 }
 
