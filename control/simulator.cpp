@@ -11,7 +11,11 @@ constexpr double kTwoPi = 6.28318530717958647692;
 
 Wrench Disturbances::at(double time_s) const {
   Wrench total;
-  total.force_n = wind.mean_force_n + wind.gust_amplitude_n * std::sin(kTwoPi * time_s / wind.gust_period_s);
+  total.force_n = wind.mean_force_n;
+  // Skipping the sine when there is no gust keeps it out of the hot physics loop.
+  if (!wind.gust_amplitude_n.isZero()) {
+    total.force_n += wind.gust_amplitude_n * std::sin(kTwoPi * time_s / wind.gust_period_s);
+  }
   for (const WrenchPulse& pulse : pulses) {
     if (time_s >= pulse.start_s && time_s < pulse.start_s + pulse.duration_s) {
       total.force_n += pulse.wrench.force_n;
