@@ -70,14 +70,15 @@ bool BelWaypointLearner::learningRatesStable() const {
 }
 
 Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
-                               const ClearanceResult& clearance, const BelPlannerGains& gains) {
-  Eigen::Vector3d field = clampNorm(gains.attractive_gain * (goal - p), 1.0);
+                               const ClearanceResult& clearance, const BelPlannerGains& gains,
+                               double attraction_scale) {
+  Eigen::Vector3d field = attraction_scale * clampNorm(gains.attractive_gain * (goal - p), 1.0);
   if (clearance.found && clearance.distance_m < gains.influence_distance_m) {
     // Khatib's repulsion, bounded so a near-contact does not swamp the other channels.
     const double d = std::max(clearance.distance_m, 0.05);
     const double magnitude =
         gains.repulsive_gain * (1.0 / d - 1.0 / gains.influence_distance_m) / (d * d);
-    field += std::min(magnitude, 2.0) * clearance.direction;
+    field += std::min(magnitude, 1.0) * clearance.direction;
   }
   return field;
 }

@@ -36,8 +36,10 @@ namespace limbic {
 struct BelPlannerGains {
   std::array<double, 6> k_si{0.2, 0.2, 0.2, 0.2, 1.0, 1.0};
   std::array<double, 6> k_es{0.2, 0.2, 0.2, 0.2, 0.3, 1.0};
-  double k_v = 0.6;  ///< amygdala learning rate (Theorem 8: |1 − K_v SI²| < 1)
-  double k_w = 0.5;  ///< orbitofrontal learning rate
+  /// Learning rates. Per axis the inputs are bounded (|U_PF| <= 2, |Υ| <= 1, effort <= 1), so
+  /// K_v·(‖SI‖² + max SI²) and K_w·‖SI‖² stay below 2: Theorem 8's |1 − K·SI²| < 1 holds.
+  double k_v = 0.2;  ///< amygdala learning rate
+  double k_w = 0.3;  ///< orbitofrontal learning rate
   double attractive_gain = 1.0;       ///< 1/m; attraction saturates at unit length
   double repulsive_gain = 0.05;       ///< m
   double influence_distance_m = 1.0;  ///< d0: obstacles farther than this do not repel
@@ -76,9 +78,11 @@ class BelWaypointLearner {
   std::array<BelUnit<3>, 3> units_;
 };
 
-/// Potential field U_PF at p (attractive + repulsive, eq. 6.13's fifth term).
+/// Potential field U_PF at p (attractive + repulsive, eq. 6.13's fifth term); each part is at
+/// most of unit length. `attraction_scale` in [0, 1] weakens the attraction (online stress).
 Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
-                               const ClearanceResult& clearance, const BelPlannerGains& gains);
+                               const ClearanceResult& clearance, const BelPlannerGains& gains,
+                               double attraction_scale = 1.0);
 
 class BelPlanner final : public Planner {
  public:

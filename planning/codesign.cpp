@@ -20,6 +20,15 @@ Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
   return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
 }
 
+/// Sensory inputs of the learner stay within this norm so that its learning rates keep
+/// Theorem 8's condition |1 − K·SI²| < 1.
+constexpr double kMaxEffortInput = 1.0;
+
+Eigen::Vector4d clampNorm4(const Eigen::Vector4d& v, double max_norm) {
+  const double n = v.norm();
+  return n > max_norm ? Eigen::Vector4d(v * (max_norm / n)) : v;
+}
+
 double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
   return std::min((p - bounds.min).minCoeff(), (bounds.max - p).minCoeff());
 }
@@ -82,6 +91,7 @@ void OnlineBelPlanner::refreshRoute(double time_s) {
       routeCoarseToFine(checker_, options_.grid, waypoint_, goal_, static_scope, &sensed_);
   if (route.status == RouteStatus::kFound) {
     follower_.emplace(route.points);
+    best_to_go_m_ = std::numeric_limits<double>::infinity();  // progress is measured anew
   } else if (route.status == RouteStatus::kNoRoute) {
     // With unsensed space assumed free, no route means the sensed obstacles enclose the goal
     // or the waypoint: a proof, not a guess.
@@ -99,39 +109,101 @@ double OnlineBelPlanner::freeRadius(const ClearanceResult& clearance) const {
   return std::min(sensed_free, distanceToBoundary(checker_.world().bounds(), waypoint_));
 }
 
+double OnlineBelPlanner::stress(double time_s) {
+  const double to_go_m = follower_ ? follower_->remainingLength() +
+                                         (follower_->current() - waypoint_).norm()
+                                   : (goal_ - waypoint_).norm();
+  if (to_go_m < best_to_go_m_ - kProgressEpsilon_m) {
+    best_to_go_m_ = to_go_m;
+    last_progress_s_ = time_s;
+  }
+  return std::min(options_.max_stress, (time_s - last_progress_s_) / options_.stress_time_s);
+}
+
+QueryScope OnlineBelPlanner::sensingScope(double time_s, bool include_moving) const {
+  QueryScope scope;
+  scope.time_s = time_s;
+  scope.include_moving = include_moving;
+  scope.max_range_m = options_.sensing_range_m;
+  return scope;
+}
+
+bool OnlineBelPlanner::movingObstacleThreatens(const ClearanceResult& nearest,
+                                               const ClearanceResult& nearest_static,
+                                               double dt_s) {
+  const bool nearest_is_moving =
+      nearest.found && (!nearest_static.found || nearest.distance_m < nearest_static.distance_m);
+  if (!nearest_is_moving) {
+    previous_moving_distance_m_.reset();
+    return false;
+  }
+  // Range rate of the nearest moving obstacle, less the waypoint's own approach: how fast the
+  // obstacle itself closes in. A sensor gives exactly this; its future path is never used.
+  const double closing_mps = previous_moving_distance_m_
+                                 ? (*previous_moving_distance_m_ - nearest.distance_m) / dt_s
+                                 : 0.0;
+  previous_moving_distance_m_ = nearest.distance_m;
+  const double own_approach_mps = -last_move_.dot(nearest.direction) / dt_s;
+  const double obstacle_closing_mps = std::max(0.0, closing_mps - own_approach_mps);
+  return nearest.distance_m - obstacle_closing_mps * options_.evasion_horizon_s <= 0.0;
+}
+
 const Eigen::Vector3d& OnlineBelPlanner::step(double time_s, double dt_s,
                                               const Eigen::Vector3d& vehicle_m,
                                               const ControlInput& effort_deviation) {
   sensed_.observe(vehicle_m);
   if (time_s - last_replan_s_ >= options_.replan_period_s) refreshRoute(time_s);
 
-  QueryScope scope;
-  scope.time_s = time_s;
-  scope.max_range_m = options_.sensing_range_m;
-  const ClearanceResult clearance = checker_.clearance(waypoint_, scope);
-  const Eigen::Vector3d u_pf = potentialField(waypoint_, goal_, clearance, options_.gains);
+  const ClearanceResult nearest = checker_.clearance(waypoint_, sensingScope(time_s, true));
+  const ClearanceResult nearest_static =
+      checker_.clearance(waypoint_, sensingScope(time_s, false));
+  // Stress (negative emotion from lack of progress) weakens the goal's attraction, whose local
+  // minimum the waypoint is probably in, so the environment information leads; repulsion
+  // stays. Shrinking rather than amplifying keeps the inputs within Theorem 8's bound.
+  const Eigen::Vector3d u_pf = potentialField(waypoint_, goal_, nearest, options_.gains,
+                                              1.0 / (1.0 + stress(time_s)));
+  const Eigen::Vector4d effort =
+      clampNorm4(options_.effort_brake_gain * effort_deviation, kMaxEffortInput);
   const Eigen::Vector3d u_bel =
-      learner_.step(u_pf, environmentInformation(),
-                    options_.effort_brake_gain * effort_deviation, last_direction_);
+      learner_.step(u_pf, environmentInformation(), effort, unitOrZero(last_move_));
 
   const double max_move_m = options_.cruise_speed_mps * dt_s;
-  // A moving obstacle that reached the waypoint is backed away from, whatever the BEL output.
-  const bool escaping = clearance.found && clearance.distance_m <= 0.0;
-  const Eigen::Vector3d delta =
-      escaping ? Eigen::Vector3d(max_move_m * clearance.direction)
-               : clampNorm(options_.cruise_speed_mps * dt_s * u_bel, max_move_m);
-  const Eigen::Vector3d next = waypoint_ + delta;
-  const double lead_m = (next - vehicle_m).norm();
-  const bool within_leash =
-      lead_m <= options_.leash_m || lead_m < (waypoint_ - vehicle_m).norm();
-  const bool free = escaping ? checker_.world().bounds().contains(next)
-                             : delta.norm() < freeRadius(clearance) ||
-                                   checker_.segmentFree(waypoint_, next, scope);
-  if (within_leash && free && delta.squaredNorm() > 0.0) {
-    last_direction_ = unitOrZero(delta);
-    waypoint_ = next;
+  if (movingObstacleThreatens(nearest, nearest_static, dt_s)) {
+    // Evade: back away from the obstacle, checked against the static world only (the waypoint
+    // may already be inside the moving one's reach).
+    tryMove(max_move_m * nearest.direction, vehicle_m, nearest_static,
+            sensingScope(time_s, false));
+  } else {
+    tryMove(clampNorm(options_.cruise_speed_mps * dt_s * u_bel, max_move_m), vehicle_m, nearest,
+            sensingScope(time_s, true));
   }
   return waypoint_;
+}
+
+void OnlineBelPlanner::tryMove(const Eigen::Vector3d& delta, const Eigen::Vector3d& vehicle_m,
+                               const ClearanceResult& clearance, const QueryScope& scope) {
+  last_move_.setZero();
+  // Candidates in order: the move itself; sliding along the obstacle (the component into it
+  // dropped); backing off from it. The waypoint keeps kMinClearance_m, so it never rests in
+  // contact, where every segment out of it would fail the check.
+  const double into_m = std::min(0.0, delta.dot(clearance.direction));
+  const Eigen::Vector3d slide = delta - into_m * clearance.direction;
+  const Eigen::Vector3d back_off = delta.norm() * clearance.direction;
+  for (const Eigen::Vector3d& move : {delta, slide, back_off}) {
+    if (move.squaredNorm() == 0.0) continue;
+    const Eigen::Vector3d next = waypoint_ + move;
+    // The waypoint may not run away from the vehicle, but may always come back towards it.
+    const double lead_m = (next - vehicle_m).norm();
+    if (lead_m > options_.leash_m && lead_m >= (waypoint_ - vehicle_m).norm()) continue;
+    const bool free = move.norm() < freeRadius(clearance) - kMinClearance_m ||
+                      (checker_.segmentFree(waypoint_, next, scope) &&
+                       checker_.clearance(next, scope).distance_m > kMinClearance_m);
+    if (free) {
+      last_move_ = move;
+      waypoint_ = next;
+      return;
+    }
+  }
 }
 
 CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radius_m,

@@ -15,6 +15,7 @@
 /// trajectory of the real body against the world at the time of flight.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,9 +34,12 @@ struct CoDesignOptions {
   double sensing_range_m = 3.0;
   double cruise_speed_mps = 1.0;         ///< waypoint speed at unit BEL output
   double leash_m = 0.5;                  ///< the waypoint never leads the vehicle by more
-  double safety_margin_m = 0.15;         ///< inflation of the body for the planner's checks
+  double safety_margin_m = 0.25;         ///< inflation of the body for the planner's checks
   double lookahead_m = 1.5;              ///< Υ(EI) look-ahead along the route
   double replan_period_s = 1.0;          ///< the route is refreshed with what was sensed
+  double evasion_horizon_s = 1.5;        ///< a moving obstacle this close in time is evaded
+  double stress_time_s = 2.0;            ///< stall time that doubles the weight of Υ(EI)
+  double max_stress = 4.0;
   double goal_tolerance_m = 0.15;        ///< success: vehicle this close to the goal ...
   double settle_speed_mps = 0.2;         ///< ... and this slow
   double max_flight_time_s = 120.0;
@@ -91,12 +95,27 @@ class OnlineBelPlanner {
   void refreshRoute(double time_s);
   Eigen::Vector3d environmentInformation();
   double freeRadius(const ClearanceResult& clearance) const;
+  QueryScope sensingScope(double time_s, bool include_moving) const;
+  /// 0 while the waypoint makes progress along the route, growing with the time it does not.
+  double stress(double time_s);
+  /// True when the nearest sensed obstacle is a moving one that, closing in at its measured
+  /// rate, would reach the waypoint within the evasion horizon.
+  bool movingObstacleThreatens(const ClearanceResult& nearest,
+                               const ClearanceResult& nearest_static, double dt_s);
+  /// Moves the waypoint by `delta` if the move is free and keeps it on the leash.
+  void tryMove(const Eigen::Vector3d& delta, const Eigen::Vector3d& vehicle_m,
+               const ClearanceResult& clearance, const QueryScope& scope);
 
   CoDesignOptions options_;
   CollisionChecker checker_;  ///< body inflated by the safety margin
   Eigen::Vector3d goal_;
   Eigen::Vector3d waypoint_;
-  Eigen::Vector3d last_direction_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_move_ = Eigen::Vector3d::Zero();
+  std::optional<double> previous_moving_distance_m_;
+  double best_to_go_m_ = std::numeric_limits<double>::infinity();
+  double last_progress_s_ = 0.0;
+  static constexpr double kProgressEpsilon_m = 0.05;
+  static constexpr double kMinClearance_m = 0.02;
   BelWaypointLearner learner_;
   SensedRegion sensed_;
   std::optional<RouteFollower> follower_;  ///< along the latest navigation route

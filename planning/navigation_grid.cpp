@@ -288,7 +288,7 @@ GridRoute routeCoarseToFine(const CollisionChecker& checker, const NavigationGri
   const double radius_m = checker.body().boundingRadius();
   const std::vector<double> cell_sizes_m =
       options.cell_size_m > 0.0 ? std::vector<double>{options.cell_size_m}
-                                : std::vector<double>{2.0 * radius_m, radius_m};
+                                : std::vector<double>{2.0 * radius_m, radius_m, 0.5 * radius_m};
   GridRoute route;
   std::uint64_t checks = 0;
   for (const double cell_size_m : cell_sizes_m) {

@@ -17,8 +17,7 @@
 namespace limbic {
 
 struct NavigationGridOptions {
-  /// Cell edge; 0 picks the robot's bounding radius (fine enough for gaps of ~3 diameters).
-  /// The BEL planner, given 0, tries twice the radius first and falls back to the radius.
+  /// Cell edge; 0 picks the robot's bounding radius (routeCoarseToFine: 2, 1 and 0.5 radii).
   double cell_size_m = 0.0;
   /// A* heuristic inflation; > 1 expands far fewer cells for a slightly longer route, which the
   /// planner's shortcutting takes back.
@@ -90,9 +89,10 @@ class NavigationGrid {
   Eigen::Vector3i dims_;
 };
 
-/// Coarse to fine: a grid of twice the robot radius first (cheap, but its inflation closes
-/// narrow gaps), then one of the radius, which alone may call the goal unreachable. A cell size
-/// given in `options` is used alone.
+/// Coarse to fine: grids of twice, once and half the robot radius, each tried only when the
+/// coarser one found no route (a coarse grid is cheap but its centres may all miss a narrow
+/// opening); only the finest may call the goal unreachable. A cell size given in `options` is
+/// used alone.
 GridRoute routeCoarseToFine(const CollisionChecker& checker, const NavigationGridOptions& options,
                             const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                             const QueryScope& scope = {}, const SensedRegion* sensed = nullptr);

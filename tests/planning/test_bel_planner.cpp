@@ -131,7 +131,7 @@ TEST(BelWaypointLearner, OutputConvergesToTheEmotionalSignal) {
   const Eigen::Vector3d u_pf(0.6, -0.2, 0.1);
   const Eigen::Vector3d upsilon(0.8, 0.6, 0.0);
   Eigen::Vector3d u;
-  for (int i = 0; i < 1000; ++i) u = learner.step(u_pf, upsilon);
+  for (int i = 0; i < 3000; ++i) u = learner.step(u_pf, upsilon);
   const Eigen::Vector3d es = gains.k_es[4] * u_pf + gains.k_es[5] * upsilon;
   EXPECT_LT((u - es).norm(), 1e-3);
   EXPECT_TRUE(learner.learningRatesStable());
