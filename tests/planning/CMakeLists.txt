@@ -9,3 +9,17 @@ limbic_add_test(test_regress SOURCES test_regress.cpp LIBS limbic::planning nloh
 # The shipped expectations, through the CLI: exits 3 naming the case when a planner regresses.
 add_test(NAME regress_golden
          COMMAND limbic regress --golden ${PROJECT_SOURCE_DIR}/tests/golden --jobs 2)
+limbic_add_test(test_codesign SOURCES test_codesign.cpp LIBS limbic::planning)
+# Command-line contract of plan and compare: bad input exits 2 before any work, no path exits 3.
+function(limbic_expect_exit name code)
+  add_test(NAME ${name} COMMAND sh -c "\"$<TARGET_FILE:limbic>\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}"
+                                  limbic ${ARGN})
+endfunction()
+set(_window ${PROJECT_SOURCE_DIR}/worlds/window.yaml)
+limbic_expect_exit(compare_unknown_planner 2 compare ${_window} --planners rrt,nope --out compare_bad)
+limbic_expect_exit(compare_zero_runs 2 compare ${_window} --runs 0 --out compare_bad)
+limbic_expect_exit(compare_negative_time_limit 2 compare ${_window} --time-limit -1 --out compare_bad)
+limbic_expect_exit(compare_unwritable_out 2 compare ${_window} --planners rrt --runs 1 --out /proc/limbic)
+limbic_expect_exit(plan_unknown_param 2 plan ${_window} --planner rrt --param no_such=1 --out plan_bad)
+limbic_expect_exit(plan_sealed_no_path 3 plan ${PROJECT_SOURCE_DIR}/worlds/sealed.yaml
+                   --planner rrtconnect --time-limit 0.2 --out plan_sealed)
