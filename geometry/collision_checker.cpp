@@ -1,10 +1,12 @@
 #include "geometry/collision_checker.h"
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "geometry/world_impl.h"
@@ -42,10 +44,31 @@ struct CollisionChecker::BodyModel {
   bool collides(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
                 const Eigen::Vector3d& p) const {
     const Eigen::Vector3d local = pose.inverse() * p;
-    if (solid.localBox().exteriorDistance(local) > bounding_radius_m) return false;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(bounding_radius_m);
+    const Eigen::AlignedBox3d body_box(local - reach, local + reach);
+    if (!solid.localBox().intersects(body_box)) return false;
     return solid.contains(local) ||
-           solid.surfaceTouches(*shape, fcl::Transform3d(Eigen::Translation3d(p)), pose, local,
-                                bounding_radius_m);
+           solid.surfaceTouches(*shape, fcl::Transform3d(Eigen::Translation3d(p)), pose, body_box);
+  }
+
+  /// True when the sphere body swept from a to b (a capsule) touches or overlaps the obstacle:
+  /// an exact continuous check. Sphere bodies only.
+  bool sweptCollides(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
+                     const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    const Eigen::Vector3d a_local = pose.inverse() * a, b_local = pose.inverse() * b;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(bounding_radius_m);
+    const Eigen::AlignedBox3d swept_box(a_local.cwiseMin(b_local) - reach,
+                                        a_local.cwiseMax(b_local) + reach);
+    if (!solid.localBox().intersects(swept_box)) return false;
+    // A capsule inside a solid touches no triangle; its end is then inside too.
+    if (solid.contains(a_local)) return true;
+    const Eigen::Vector3d axis = b - a;
+    const fcl::Capsuled capsule(bounding_radius_m, axis.norm());  // along its local z
+    fcl::Transform3d capsule_tf = fcl::Transform3d::Identity();
+    capsule_tf.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+    capsule_tf.translation() = 0.5 * (a + b);
+    return solid.surfaceTouches(capsule, capsule_tf, pose, swept_box);
   }
 
   /// Signed distance body <-> obstacle; exact for a sphere, and for a box when apart. A
@@ -150,7 +173,55 @@ ClearanceResult CollisionChecker::nearest(const Eigen::Vector3d& p, const QueryS
 
 double CollisionChecker::segmentResolution() const { return 0.5 * body_.boundingRadius(); }
 
+bool CollisionChecker::sweptCollides(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                     const QueryScope& scope) const {
+  return anyObstacle(world_->impl(), scope, scope.time_s,
+                     [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+                       return model_->sweptCollides(solid, pose, a, b);
+                     });
+}
+
+bool CollisionChecker::sweepIsExact(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                    double time_a_s, double time_b_s) const {
+  // The bounds are a box, so a segment is inside them when both its ends are.
+  return model_->is_sphere && time_a_s == time_b_s && (b - a).norm() > 0.0 &&
+         world_->bounds().contains(a) && world_->bounds().contains(b);
+}
+
 std::optional<PathViolation> CollisionChecker::firstViolation(
+    const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time_a_s, double time_b_s,
+    const QueryScope& scope, std::size_t segment) const {
+  if (!sweepIsExact(a, b, time_a_s, time_b_s)) {
+    return sampledViolation(a, b, time_a_s, time_b_s, scope, segment);
+  }
+  QueryScope at_time = scope;
+  at_time.time_s = time_a_s;
+  if (!sweptCollides(a, b, at_time)) return std::nullopt;
+  // The exact check found contact; locate it as sampling would, or where it is deepest.
+  if (auto sampled = sampledViolation(a, b, time_a_s, time_b_s, scope, segment)) return sampled;
+  return PathViolation{segment, nearestApproach(a, b, at_time), PathViolation::Reason::kCollision};
+}
+
+Eigen::Vector3d CollisionChecker::nearestApproach(const Eigen::Vector3d& a,
+                                                  const Eigen::Vector3d& b,
+                                                  const QueryScope& scope) const {
+  // A graze shallower than sampling can see: report the sample nearest an obstacle.
+  const double step_m = 0.125 * segmentResolution();
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step_m)));
+  Eigen::Vector3d worst = a;
+  double worst_m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= steps; ++i) {
+    const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(i) / steps);
+    const double d = nearest(p, scope, scope.time_s).distance_m;
+    if (d < worst_m) {
+      worst_m = d;
+      worst = p;
+    }
+  }
+  return worst;
+}
+
+std::optional<PathViolation> CollisionChecker::sampledViolation(
     const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time_a_s, double time_b_s,
     const QueryScope& scope, std::size_t segment) const {
   const double length_m = (b - a).norm();
@@ -182,7 +253,8 @@ std::optional<PathViolation> CollisionChecker::firstViolation(
 bool CollisionChecker::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                    const QueryScope& scope) const {
   segment_checks_.fetch_add(1, std::memory_order_relaxed);
-  return !firstViolation(a, b, scope.time_s, scope.time_s, scope, 0);
+  if (sweepIsExact(a, b, scope.time_s, scope.time_s)) return !sweptCollides(a, b, scope);
+  return !sampledViolation(a, b, scope.time_s, scope.time_s, scope, 0);
 }
 
 std::optional<PathViolation> CollisionChecker::validatePath(

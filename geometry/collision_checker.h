@@ -73,11 +73,13 @@ class CollisionChecker {
   bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
   /// Counts one distance query.
   ClearanceResult clearance(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
-  /// Segment a -> b, sampled no coarser than bounding radius / 2 (both ends included); moving
-  /// obstacles stay at scope.time_s. Counts one segment check.
+  /// Segment a -> b with moving obstacles held at scope.time_s. Exact for a sphere body (the
+  /// swept sphere, a capsule, is checked by FCL); for a box body sampled no coarser than
+  /// segmentResolution() (both ends included). Counts one segment check.
   bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    const QueryScope& scope = {}) const;
-  /// Resolution used by segmentFree.
+  /// Sampling resolution, bounding radius / 2: box bodies, and trajectories whose obstacles
+  /// move along a segment, are checked at samples no farther apart than this.
   double segmentResolution() const;
   /// Every waypoint and segment of the path; nullopt when the whole path (or an empty one) is
   /// free. Counts one segment check per segment (one point check for a single waypoint).
@@ -101,11 +103,27 @@ class CollisionChecker {
   bool collides(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
   /// Nearest obstacle at time_s, without counting.
   ClearanceResult nearest(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
-  /// First sample of a -> b (both ends included) that leaves free space; time runs linearly
-  /// from time_a_s to time_b_s along the segment.
+  /// True when a -> b can be checked exactly: a sphere body, obstacles frozen along the
+  /// segment (time_a_s == time_b_s), both ends inside the bounds, non-zero length.
+  bool sweepIsExact(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double time_a_s,
+                    double time_b_s) const;
+  /// Sphere body swept from a to b against the obstacles at scope.time_s, exactly (FCL capsule).
+  bool sweptCollides(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                     const QueryScope& scope) const;
+  /// First place a -> b leaves free space; time runs linearly from time_a_s to time_b_s along
+  /// it. Exact for a sphere body among frozen obstacles, sampled otherwise.
   std::optional<PathViolation> firstViolation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                               double time_a_s, double time_b_s,
                                               const QueryScope& scope, std::size_t segment) const;
+  /// First sample of a -> b (both ends included, <= segmentResolution() apart) that leaves
+  /// free space.
+  std::optional<PathViolation> sampledViolation(const Eigen::Vector3d& a,
+                                                const Eigen::Vector3d& b, double time_a_s,
+                                                double time_b_s, const QueryScope& scope,
+                                                std::size_t segment) const;
+  /// Point of a -> b nearest an obstacle, for contacts too shallow for sampling to see.
+  Eigen::Vector3d nearestApproach(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                  const QueryScope& scope) const;
 
   std::shared_ptr<const World> world_;
   RobotBody body_;

@@ -154,10 +154,9 @@ bool SolidGeometry::contains(const Eigen::Vector3d& p) const {
 
 bool SolidGeometry::surfaceTouches(const fcl::CollisionGeometryd& body,
                                    const fcl::Transform3d& body_tf, const Eigen::Isometry3d& pose,
-                                   const Eigen::Vector3d& p_local,
-                                   double bounding_radius_m) const {
+                                   const Eigen::AlignedBox3d& body_box_local) const {
   for (const Part& part : parts_) {
-    if (part.box.exteriorDistance(p_local) > bounding_radius_m) continue;
+    if (!part.box.intersects(body_box_local)) continue;
     fcl::CollisionRequestd request;  // one contact is enough
     fcl::CollisionResultd result;
     fcl::collide(&body, body_tf, part.fcl.get(), pose, request, result);

@@ -56,11 +56,11 @@ class SolidGeometry {
   /// part of a mesh. Open mesh parts have no interior.
   bool contains(const Eigen::Vector3d& p) const;
   /// True when `body` at body_tf (world) touches the surface of this solid placed at `pose`.
-  /// p_local is the body centre in the solid's frame and bounding_radius_m bounds the body;
-  /// parts farther than that are skipped without calling FCL.
+  /// body_box_local bounds the body in the solid's frame; parts whose boxes miss it are
+  /// skipped without calling FCL.
   bool surfaceTouches(const fcl::CollisionGeometryd& body, const fcl::Transform3d& body_tf,
-                      const Eigen::Isometry3d& pose, const Eigen::Vector3d& p_local,
-                      double bounding_radius_m) const;
+                      const Eigen::Isometry3d& pose,
+                      const Eigen::AlignedBox3d& body_box_local) const;
   /// Distance between `body` and the surface when they are apart, nullopt when they touch.
   std::optional<double> surfaceDistance(const fcl::CollisionGeometryd& body,
                                         const fcl::Transform3d& body_tf,

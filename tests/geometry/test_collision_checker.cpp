@@ -145,37 +145,54 @@ TEST(CollisionCheckerShipped, SegmentThroughTheThinWallIsCaught) {
   EXPECT_LE(checker.segmentResolution(), 0.15 + 1e-12);
 }
 
-TEST(CollisionCheckerShipped, AFreeSegmentPenetratesNoMoreThanItsResolutionAllows) {
-  // Samples h apart can miss a convex corner by at most r - sqrt(r^2 - (h/2)^2); segmentFree
-  // skips ahead by the clearance, which must never let a deeper contact through. Checked at
-  // ten times the resolution.
-  const double r = 0.3;
-  for (const char* name : {"forest", "city", "maze"}) {
+TEST(CollisionCheckerShipped, AFreeSegmentIsFreeEverywhereAlongIt) {
+  // segmentFree sweeps the sphere (a capsule) exactly, so no point between its samples may
+  // touch an obstacle. Checked at 1/20 of the sampling resolution, to FCL's GJK tolerance.
+  for (const char* name : {"forest", "city", "maze", "empty_room"}) {
     const auto world = World::load(testing::shippedWorld(name));
-    const CollisionChecker checker(world, RobotBody::sphere(r));
-    const double h = checker.segmentResolution();
-    const double max_missed_depth_m = r - std::sqrt(r * r - 0.25 * h * h);
+    const CollisionChecker checker(world, RobotBody::sphere(0.3));
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const auto sample = [&] {
       const Vector3d f(unit(rng), unit(rng), 0.1 + 0.8 * unit(rng));
       return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
     };
-    int free_segments = 0;
+    int free_segments = 0, blocked_segments = 0;
     for (int i = 0; i < 300; ++i) {
       const Vector3d a = sample();
       const Vector3d b = a + 6.0 * (sample() - a).normalized();
-      if (!checker.segmentFree(a, b)) continue;
+      if (!world->bounds().contains(b)) continue;
+      const bool free = checker.segmentFree(a, b);
+      EXPECT_EQ(free, !checker.validatePath({a, b})) << name << " segment " << i;
+      if (!free) {
+        ++blocked_segments;
+        continue;
+      }
       ++free_segments;
-      const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.1 * h)));
+      const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * checker.segmentResolution())));
       for (int k = 0; k <= steps; ++k) {
         const Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
-        ASSERT_GE(checker.clearance(p).distance_m, -max_missed_depth_m - 1e-9)
-            << name << " segment " << i;
+        ASSERT_GE(checker.clearance(p).distance_m, -1e-6) << name << " segment " << i;
       }
     }
-    EXPECT_GT(free_segments, 20) << name;  // the property was exercised
+    EXPECT_GT(free_segments, 20) << name;  // both outcomes were exercised
+    EXPECT_GT(blocked_segments, 5) << name;
   }
+}
+
+TEST(CollisionCheckerShipped, BoxBodySegmentsAreSampledAtTheResolution) {
+  // A box body cannot be swept as a capsule; its segments are sampled, so a wall thinner than
+  // the box is still caught.
+  const auto world = World::load(testing::shippedWorld("window"));
+  RobotBody body = RobotBody::sphere(0.3);
+  body.box_half_extents_m = Vector3d(0.3, 0.3, 0.1);
+  const CollisionChecker checker(world, body);
+  const Query& q = world->query("through_window");
+  EXPECT_FALSE(checker.segmentFree(q.start, q.goal));
+  EXPECT_TRUE(checker.segmentFree(Vector3d(8, 6.5, 2.9), Vector3d(12, 6.5, 2.9)));
+  const auto violation = checker.validatePath({q.start, q.goal});
+  ASSERT_TRUE(violation);
+  EXPECT_NEAR(violation->point.x(), 10.0 - 0.3, checker.segmentResolution() + 1e-9);
 }
 
 TEST(CollisionCheckerShipped, PointInsideAClosedMeshIsNotFree) {
