@@ -102,7 +102,11 @@ QuadrotorModel::QuadrotorModel(const QuadrotorParams& params, RotorModel rotor_m
       motor_damping_(params.motor_back_emf_vs * params.motor_torque_nm_per_a * params.gear_efficiency *
                      params.gear_ratio * params.gear_ratio / params.motor_resistance_ohm),
       motor_gain_(params.motor_torque_nm_per_a * params.gear_efficiency * params.gear_ratio /
-                  params.motor_resistance_ohm) {}
+                  params.motor_resistance_ohm),
+      inverse_mass_(1.0 / params.mass_kg),
+      inverse_inertia_(params.inertia_kgm2.cwiseInverse()),
+      inverse_rotor_inertia_(1.0 / params.rotor_inertia_kgm2),
+      inverse_rotor_time_constant_(1.0 / params.rotor_time_constant_s) {}
 
 QuadrotorState::Vector QuadrotorModel::derivative(const QuadrotorState::Vector& x,
                                                   const Eigen::Vector4d& rotor_command,
@@ -120,31 +124,32 @@ QuadrotorState::Vector QuadrotorModel::derivative(const QuadrotorState::Vector& 
   QuadrotorState::Vector dx;
   dx.segment<3>(0) = x.segment<3>(3);
   // eq. 2.1, translational part (inertial frame) plus the external force.
-  const double thrust_accel = u[0] / p.mass_kg;
+  const double thrust_accel = u[0] * inverse_mass_;
   dx[3] = (sin_yaw * sin_roll + cos_yaw * sin_pitch * cos_roll) * thrust_accel;
   dx[4] = (-cos_yaw * sin_roll + sin_yaw * sin_pitch * cos_roll) * thrust_accel;
   dx[5] = -p.gravity_mps2 + cos_pitch * cos_roll * thrust_accel;
-  dx.segment<3>(3) += disturbance.force_n / p.mass_kg;
+  dx.segment<3>(3) += disturbance.force_n * inverse_mass_;
   // ZYX Euler-angle kinematics: the H-frame's angles from the body rates.
   const double rate_pitch_yaw_mix = rate_q * sin_roll + rate_r * cos_roll;
-  dx[6] = rate_p + rate_pitch_yaw_mix * sin_pitch / cos_pitch;
+  const double inverse_cos_pitch = 1.0 / cos_pitch;
+  dx[6] = rate_p + rate_pitch_yaw_mix * sin_pitch * inverse_cos_pitch;
   dx[7] = rate_q * cos_roll - rate_r * sin_roll;
-  dx[8] = rate_pitch_yaw_mix / cos_pitch;
+  dx[8] = rate_pitch_yaw_mix * inverse_cos_pitch;
   // eq. 2.1, rotational part (body frame). The gyroscopic torque is −ω × (J_r·Ω·e_z); the seed
   // prints "−J_TP/I_YY·p·Ω" for q̇, but the cross product gives +, as in Bouabdallah's model.
   const double gyro = p.rotor_inertia_kgm2 * residual_rotor_speed;
-  dx[9] = ((inertia[1] - inertia[2]) * rate_q * rate_r - gyro * rate_q + u[1] + disturbance.torque_nm[0]) /
-          inertia[0];
-  dx[10] = ((inertia[2] - inertia[0]) * rate_p * rate_r + gyro * rate_p + u[2] + disturbance.torque_nm[1]) /
-           inertia[1];
-  dx[11] = ((inertia[0] - inertia[1]) * rate_p * rate_q + u[3] + disturbance.torque_nm[2]) / inertia[2];
+  dx[9] = ((inertia[1] - inertia[2]) * rate_q * rate_r - gyro * rate_q + u[1] + disturbance.torque_nm[0]) *
+          inverse_inertia_[0];
+  dx[10] = ((inertia[2] - inertia[0]) * rate_p * rate_r + gyro * rate_p + u[2] + disturbance.torque_nm[1]) *
+           inverse_inertia_[1];
+  dx[11] = ((inertia[0] - inertia[1]) * rate_p * rate_q + u[3] + disturbance.torque_nm[2]) * inverse_inertia_[2];
   if (rotor_model_ == RotorModel::kDcMotor) {
     // eq. 6.3: J_r·Ω̇ = −(K_E·K_M/R)·η·N²·Ω − d·Ω² + (K_M/R)·η·N·ν.
     dx.segment<4>(12) = (-motor_damping_ * omega - p.drag_factor * omega.cwiseAbs2() +
-                         motor_gain_ * rotor_command) /
-                        p.rotor_inertia_kgm2;
+                         motor_gain_ * rotor_command) *
+                        inverse_rotor_inertia_;
   } else {
-    dx.segment<4>(12) = (rotor_command - omega) / p.rotor_time_constant_s;
+    dx.segment<4>(12) = (rotor_command - omega) * inverse_rotor_time_constant_;
   }
   return dx;
 }

@@ -146,6 +146,11 @@ class QuadrotorModel {
   // Precomputed eq. 6.3 coefficients: J_r·Ω̇ = −damping·Ω − d·Ω² + gain·ν.
   double motor_damping_;
   double motor_gain_;
+  // Reciprocals, so the hot derivative multiplies instead of dividing.
+  double inverse_mass_;
+  Eigen::Vector3d inverse_inertia_;
+  double inverse_rotor_inertia_;
+  double inverse_rotor_time_constant_;
 };
 
 }  // namespace limbic
