@@ -5,6 +5,7 @@ add_executable(limbic
   cmd_compare.cpp
   cmd_regress.cpp
   cmd_fly.cpp
+  codesign_flight.cpp
   plotting.cpp
 )
 target_link_libraries(limbic PRIVATE

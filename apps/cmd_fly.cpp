@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/codesign_flight.h"
 #include "apps/commands.h"
 #include "apps/plotting.h"
 #include "control/controller.h"
@@ -25,6 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FlyOptions {
+  std::string world;  ///< set: the co-design loop in this world instead of a scenario
+  std::string query;
+  std::string planner;
   std::string scenario;
   std::string controllers = "bel,pid";
   std::vector<std::string> gains_files;
@@ -173,6 +177,13 @@ int runFly(const FlyOptions& options) {
       options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file;
   const QuadrotorParams nominal = loadQuadrotorParams(params_path);
   const auto controllers = makeControllers(options, nominal);
+  if (!options.world.empty()) {
+    if (!options.scenario.empty())
+      throw std::invalid_argument("fly: give either a WORLD (co-design) or --scenario, not both");
+    return runCoDesignFlights({options.world, options.query, options.planner, options.out_dir,
+                               options.plots},
+                              controllers, nominal);
+  }
   const std::vector<Scenario> scenarios = requestedScenarios(options.scenario);
   RunOptions run;
   run.simulation.physics_rate_hz = options.physics_rate_hz;
@@ -212,7 +223,12 @@ int runFly(const FlyOptions& options) {
 
 void addFlyCommand(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<FlyOptions>();
-  CLI::App* fly = root.add_subcommand("fly", "Fly the seed's controller scenarios (chapter 2.4) and compare controllers");
+  CLI::App* fly = root.add_subcommand(
+      "fly", "Fly the seed's controller scenarios (chapter 2.4), or the co-design loop in a WORLD (chapter 6)");
+  fly->add_option("world", options->world,
+                  "World YAML: fly the online BEL planning + control co-design loop in it");
+  fly->add_option("--query", options->query, "Query of the world to fly (default: its first)");
+  fly->add_option("--planner", options->planner, "Online planner of the co-design loop (bel)");
   fly->add_option("--scenario", options->scenario, "takeoff|square|disturbance|uncertainty|all");
   fly->add_option("--controller", options->controllers, "Comma-separated controller names (bel,pid)")
       ->capture_default_str();

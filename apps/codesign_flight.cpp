@@ -1,0 +1,115 @@
+#include "apps/codesign_flight.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <stdexcept>
+
+#include "apps/commands.h"
+#include "apps/plotting.h"
+#include "planning/codesign.h"
+#include "planning/plan_output.h"
+
+namespace limbic::app {
+namespace {
+
+const Query& requestedQuery(const World& world, const std::string& name) {
+  if (!name.empty()) return world.query(name);
+  if (world.queries().empty())
+    throw std::invalid_argument(world.sourcePath() + ": queries: the world has none to fly");
+  return world.queries().front();
+}
+
+void writeFlightCsv(const CoDesignResult& result, const std::string& file) {
+  std::ofstream out(file);
+  if (!out) throw std::invalid_argument("cannot write " + file);
+  out << "time_s,waypoint_x_m,waypoint_y_m,waypoint_z_m,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
+         "u1_n,u2_nm,u3_nm,u4_nm\n"
+      << std::setprecision(7);
+  for (const CoDesignSample& s : result.log) {
+    out << s.time_s;
+    for (int i = 0; i < 3; ++i) out << ',' << s.waypoint_m[i];
+    for (int i = 0; i < 3; ++i) out << ',' << s.position_m[i];
+    for (int i = 0; i < 3; ++i) out << ',' << s.euler_rad[i];
+    for (int i = 0; i < 4; ++i) out << ',' << s.desired_input[i];
+    out << '\n';
+  }
+}
+
+/// NaN (a goal never reached) has no JSON number; it is written as null.
+nlohmann::json numberOrNull(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json summaryJson(const World& world, const Query& query, const CoDesignResult& r) {
+  nlohmann::json summary = {{"world", world.name()},
+                            {"query", query.name},
+                            {"planner", "bel"},
+                            {"controller", r.controller},
+                            {"success", r.success},
+                            {"collided", r.collided},
+                            {"time_to_goal_s", numberOrNull(r.time_to_goal_s)},
+                            {"rmse_to_path_m", r.rmse_to_path_m},
+                            {"control_effort", r.control_effort},
+                            {"min_clearance_m", r.min_clearance_m},
+                            {"route_replans", r.route_replans},
+                            {"sim_steps", r.sim_steps},
+                            {"flight_time_s", r.log.empty() ? 0.0 : r.log.back().time_s}};
+  if (r.first_collision) {
+    const Eigen::Vector3d& p = r.first_collision->point;
+    summary["first_collision_m"] = {p.x(), p.y(), p.z()};
+  }
+  return summary;
+}
+
+void printSummaryLine(const CoDesignResult& r) {
+  std::cout << std::left << std::setw(5) << r.controller << (r.success ? " reached goal" : " FAILED")
+            << (r.collided ? ", COLLIDED" : ", no collision") << std::fixed << std::setprecision(2)
+            << "  time " << r.time_to_goal_s << " s  rmse to path " << std::setprecision(3)
+            << r.rmse_to_path_m << " m  min clearance " << r.min_clearance_m << " m  effort "
+            << std::setprecision(1) << r.control_effort << "\n";
+}
+
+}  // namespace
+
+int runCoDesignFlights(const CoDesignFlyRequest& request,
+                       const std::vector<std::unique_ptr<Controller>>& controllers,
+                       const QuadrotorParams& nominal) {
+  if (!request.planner.empty() && request.planner != "bel")
+    throw std::invalid_argument("--planner: the co-design loop plans online with 'bel' only, not '" +
+                                request.planner + "'");
+  const auto world = World::load(request.world_file);
+  const Query& query = requestedQuery(*world, request.query);
+  const double radius_m = query.robot_radius_m.value_or(world->defaultRobotRadius());
+  prepareOutputDir(request.out_dir);
+
+  nlohmann::json summaries = nlohmann::json::array();
+  std::vector<std::string> plot_args = {"--obstacles", request.out_dir + "/obstacles.csv",
+                                        "--out-dir", request.out_dir, "--title",
+                                        world->name() + " / " + query.name};
+  bool all_succeeded = true;
+  for (const auto& controller : controllers) {
+    const CoDesignResult result =
+        flyCoDesign(world, radius_m, query.start, query.goal, *controller, nominal);
+    const std::string flight_csv = request.out_dir + "/flight_" + result.controller + ".csv";
+    writeFlightCsv(result, flight_csv);
+    writePathCsv(request.out_dir + "/planned_" + result.controller + ".csv", result.planned);
+    summaries.push_back(summaryJson(*world, query, result));
+    plot_args.push_back(result.controller + "=" + flight_csv);
+    printSummaryLine(result);
+    all_succeeded = all_succeeded && result.success;
+  }
+  std::ofstream(request.out_dir + "/summary.json") << summaries.dump(2) << "\n";
+  if (request.plots) {
+    writeObstacleSlicesCsv(request.out_dir + "/obstacles.csv", {{world, query.name, query.start}});
+    runPlotScript("plot_codesign.py", plot_args);
+  }
+  std::cout << "wrote " << request.out_dir << "/{summary.json, flight_*.csv, planned_*.csv"
+            << (request.plots ? ", codesign.png" : "") << "}\n";
+  return all_succeeded ? kExitOk : kExitTaskFailed;
+}
+
+}  // namespace limbic::app

@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// `limbic fly WORLD`: the online co-design loop (seed chapter 6) in a world, once per
+/// controller, with the flown trajectories, the planned waypoints, summary.json and a plot.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+
+namespace limbic::app {
+
+struct CoDesignFlyRequest {
+  std::string world_file;
+  std::string query;    ///< empty: the world's first query
+  std::string planner;  ///< only "bel" plans online
+  std::string out_dir;
+  bool plots = true;
+};
+
+/// Flies every controller in `controllers`; exit code 0 when all reached the goal without
+/// collision, kExitTaskFailed otherwise.
+int runCoDesignFlights(const CoDesignFlyRequest& request,
+                       const std::vector<std::unique_ptr<Controller>>& controllers,
+                       const QuadrotorParams& nominal);
+
+}  // namespace limbic::app
