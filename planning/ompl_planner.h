@@ -13,7 +13,7 @@ namespace limbic {
 
 /// The OMPL planners limbic exposes; each maps to one ompl::geometric class.
 enum class OmplAlgorithm {
-  kRrt,              ///< ompl::geometric::RRT, the seed's baseline (section 6.4)
+  kRrt,              ///< ompl::geometric::RRT, the seed's baseline (Table 6.2, fig. 6.6)
   kRrtConnect,       ///< ompl::geometric::RRTConnect
   kRrtStar,          ///< ompl::geometric::RRTstar (asymptotically optimal, runs to the limit)
   kInformedRrtStar,  ///< ompl::geometric::InformedRRTstar (asymptotically optimal)
