@@ -30,6 +30,10 @@ struct CollisionChecker::BodyModel {
   /// Radius of the sphere with which FCL finds the triangle nearest to a point (FCL has no
   /// point shape); the distance itself is then computed exactly on that triangle.
   static constexpr double kProbeRadius_m = 1e-6;
+  /// The swept sphere is checked this much fatter: FCL's capsule-triangle test is GJK-based
+  /// and lets contacts of up to ~1e-7 m through, which the exact sphere-triangle test of
+  /// pointFree would flag. With the margin every point of a free segment is pointFree.
+  static constexpr double kSweepMargin_m = 1e-5;
 
   explicit BodyModel(const RobotBody& body)
       : is_sphere(!body.box_half_extents_m), bounding_radius_m(body.boundingRadius()) {
@@ -56,14 +60,15 @@ struct CollisionChecker::BodyModel {
   bool sweptCollides(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
                      const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     const Eigen::Vector3d a_local = pose.inverse() * a, b_local = pose.inverse() * b;
-    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(bounding_radius_m);
+    const double radius_m = bounding_radius_m + kSweepMargin_m;
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(radius_m);
     const Eigen::AlignedBox3d swept_box(a_local.cwiseMin(b_local) - reach,
                                         a_local.cwiseMax(b_local) + reach);
     if (!solid.localBox().intersects(swept_box)) return false;
     // A capsule inside a solid touches no triangle; its end is then inside too.
     if (solid.contains(a_local)) return true;
     const Eigen::Vector3d axis = b - a;
-    const fcl::Capsuled capsule(bounding_radius_m, axis.norm());  // along its local z
+    const fcl::Capsuled capsule(radius_m, axis.norm());  // along its local z
     fcl::Transform3d capsule_tf = fcl::Transform3d::Identity();
     capsule_tf.linear() =
         Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();

@@ -147,7 +147,7 @@ TEST(CollisionCheckerShipped, SegmentThroughTheThinWallIsCaught) {
 
 TEST(CollisionCheckerShipped, AFreeSegmentIsFreeEverywhereAlongIt) {
   // segmentFree sweeps the sphere (a capsule) exactly, so no point between its samples may
-  // touch an obstacle. Checked at 1/20 of the sampling resolution, to FCL's GJK tolerance.
+  // touch an obstacle. Checked at 1/20 of the sampling resolution.
   for (const char* name : {"forest", "city", "maze", "empty_room"}) {
     const auto world = World::load(testing::shippedWorld(name));
     const CollisionChecker checker(world, RobotBody::sphere(0.3));
@@ -172,7 +172,8 @@ TEST(CollisionCheckerShipped, AFreeSegmentIsFreeEverywhereAlongIt) {
       const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * checker.segmentResolution())));
       for (int k = 0; k <= steps; ++k) {
         const Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
-        ASSERT_GE(checker.clearance(p).distance_m, -1e-6) << name << " segment " << i;
+        ASSERT_TRUE(checker.pointFree(p)) << name << " segment " << i;
+        ASSERT_GT(checker.clearance(p).distance_m, 0.0) << name << " segment " << i;
       }
     }
     EXPECT_GT(free_segments, 20) << name;  // both outcomes were exercised
