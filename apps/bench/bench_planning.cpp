@@ -9,6 +9,7 @@
 
 #include "geometry/collision_checker.h"
 #include "geometry/world.h"
+#include "planning/codesign.h"
 #include "planning/path_metrics.h"
 #include "planning/planner.h"
 
@@ -44,7 +45,37 @@ void planOnWorld(benchmark::State& state, const std::string& planner_name,
   state.counters["checks"] = static_cast<double>(result.stats.collision_checks);
 }
 
+/// One online planner step (the co-design loop's planner half) per iteration, the vehicle on
+/// the waypoint. With `replan`, the navigation route is refreshed every second of simulated
+/// time as in flight, so the mean includes its cost; without, it is the step alone.
+void onlineStep(benchmark::State& state, const std::string& world_name, bool replan) {
+  const auto world =
+      World::load(std::string(LIMBIC_SOURCE_DIR) + "/worlds/" + world_name + ".yaml");
+  const Query& query = world->queries().front();
+  CoDesignOptions options;
+  if (!replan) options.replan_period_s = 1e9;  // only the route at t = 0, before timing
+  OnlineBelPlanner planner(world, world->defaultRobotRadius(), query.start, query.goal, options);
+  constexpr double kDt_s = 0.01;
+  double t = 0.0;
+  planner.step(t, kDt_s, planner.waypoint(), ControlInput::Zero());
+  for (auto _ : state) {
+    t += kDt_s;
+    benchmark::DoNotOptimize(planner.step(t, kDt_s, planner.waypoint(), ControlInput::Zero()));
+  }
+  state.counters["replans"] = static_cast<double>(planner.routeReplans());
+}
+
 void registerAll() {
+  for (const char* world : {"forest", "moving", "maze"}) {
+    benchmark::RegisterBenchmark((std::string("online_step/") + world).c_str(), onlineStep, world,
+                                 false)
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(3000);  // 30 s of flight: the waypoint is still on its way
+    benchmark::RegisterBenchmark((std::string("online_step_with_replans/") + world).c_str(),
+                                 onlineStep, world, true)
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(3000);
+  }
   for (const char* world : {"empty_room", "forest", "city", "window", "bugtrap", "maze",
                             "narrow_gap", "climb", "moving"})
     for (const char* planner : {"bel", "rrtconnect"})
