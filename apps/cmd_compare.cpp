@@ -2,10 +2,9 @@
 // stdout, CSV/JSON summaries, OMPL benchmark logs and plots in --out.
 #include <unistd.h>
 
-#include <cmath>
-#include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <exception>
 #include <memory>
 #include <sstream>
 #include <stdexcept>

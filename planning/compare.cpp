@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -22,6 +23,13 @@
 namespace limbic {
 namespace {
 
+std::string formatDouble(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
 void checkConfig(const CompareConfig& config) {
   if (config.world_files.empty()) throw std::invalid_argument("compare: no world given");
   if (config.planners.empty()) throw std::invalid_argument("--planners: no planner given");
@@ -34,7 +42,7 @@ void checkConfig(const CompareConfig& config) {
   const auto check_limit = [](const std::string& flag, double limit_s) {
     if (!(limit_s > 0.0) || !std::isfinite(limit_s)) {
       throw std::invalid_argument(flag + " must be positive and finite, got " +
-                                  std::to_string(limit_s));
+                                  formatDouble(limit_s));
     }
   };
   check_limit("--time-limit", config.time_limit_s);
@@ -129,13 +137,6 @@ const std::vector<std::pair<std::string, Quartiles CaseSummary::*>>& summaryMetr
       {"collision_checks", &CaseSummary::collision_checks},
   };
   return metrics;
-}
-
-std::string formatDouble(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
 }
 
 BenchmarkLogRun toLogRun(const CompareRun& run) {
