@@ -101,7 +101,9 @@ int omplStatusCode(PlannerStatus status) {
 
 void writeBenchmarkLog(std::ostream& out, const BenchmarkLogExperiment& experiment) {
   // Same field order as ompl::tools::Benchmark::saveResultsToStream in OMPL 1.5.
-  out << "OMPL version " << OMPL_VERSION << '\n';
+  // Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric parts are set.
+  out << "OMPL version " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.'
+      << OMPL_PATCH_VERSION << '\n';
   out << "Experiment " << (experiment.name.empty() ? "NO_NAME" : experiment.name) << '\n';
   out << "Running on " << (experiment.host.empty() ? "UNKNOWN" : experiment.host) << '\n';
   out << "Starting at " << formatTime(experiment.start_time) << '\n';

@@ -48,7 +48,7 @@ TEST_F(BenchmarkLogOfSmallStudy, HasOmplsStructure) {
   ASSERT_EQ(files_.size(), 2u);  // empty_room has two queries: one experiment each
   const std::vector<std::string> lines = readLines(files_[0]);
   ASSERT_GT(lines.size(), 20u);
-  EXPECT_EQ(lines[0].rfind("OMPL version ", 0), 0u);
+  EXPECT_EQ(lines[0], "OMPL version 1.5.2");
   EXPECT_EQ(lines[1], "Experiment empty_room.diagonal");
   EXPECT_EQ(lines[2].rfind("Running on ", 0), 0u);
   EXPECT_EQ(lines[3].rfind("Starting at ", 0), 0u);
