@@ -8,6 +8,7 @@
 
 #include "planning/path_shortcut.h"
 #include "planning/route_follower.h"
+#include "planning/vector_math.h"
 #include "planning/planner_params.h"
 
 namespace limbic {
@@ -17,21 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-/// Distance from p (inside) to the nearest face of the bounds: the robot's centre must stay in.
-double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
-  return std::min((p - bounds.min).minCoeff(), (bounds.max - p).minCoeff());
-}
-
-Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
-  const double n = v.norm();
-  return n > 1e-12 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
-}
-
-Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
-  const double n = v.norm();
-  return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
 }
 
 }  // namespace
@@ -125,8 +111,11 @@ class OfflineSearch {
     const Eigen::Vector3d& p = path_.back();
     ++checks_;
     const ClearanceResult clearance = checker_.clearance(p, sensingScope());
+    // Moves shorter than this stay in the free ball around p, and keep kClearanceFloor_m from
+    // every obstacle so that no waypoint rests in contact.
     free_radius_m_ = std::min(clearance.found ? clearance.distance_m : sensingScope().max_range_m,
-                              distanceToBoundary(checker_.world().bounds(), p));
+                              distanceToBoundary(checker_.world().bounds(), p)) -
+                     kClearanceFloor_m;
     if (free_radius_m_ >= (problem_.goal - p).norm()) {
       path_.push_back(problem_.goal);
       return std::nullopt;
@@ -228,6 +217,7 @@ class OfflineSearch {
   }
 
   static constexpr double kProgressEpsilon_m = 0.05;
+  static constexpr double kClearanceFloor_m = 0.01;
 
   const BelPlannerOptions& options_;
   const PlanningProblem& problem_;

@@ -6,32 +6,14 @@
 #include <stdexcept>
 
 #include "planning/route_follower.h"
+#include "planning/vector_math.h"
 
 namespace limbic {
 namespace {
 
-Eigen::Vector3d unitOrZero(const Eigen::Vector3d& v) {
-  const double n = v.norm();
-  return n > 1e-12 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
-}
-
-Eigen::Vector3d clampNorm(const Eigen::Vector3d& v, double max_norm) {
-  const double n = v.norm();
-  return n > max_norm ? Eigen::Vector3d(v * (max_norm / n)) : v;
-}
-
 /// Sensory inputs of the learner stay within this norm so that its learning rates keep
 /// Theorem 8's condition |1 − K·SI²| < 1.
 constexpr double kMaxEffortInput = 1.0;
-
-Eigen::Vector4d clampNorm4(const Eigen::Vector4d& v, double max_norm) {
-  const double n = v.norm();
-  return n > max_norm ? Eigen::Vector4d(v * (max_norm / n)) : v;
-}
-
-double distanceToBoundary(const Bounds& bounds, const Eigen::Vector3d& p) {
-  return std::min((p - bounds.min).minCoeff(), (bounds.max - p).minCoeff());
-}
 
 /// Distance from p to the segment a-b.
 double distanceToSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -163,7 +145,7 @@ const Eigen::Vector3d& OnlineBelPlanner::step(double time_s, double dt_s,
   const Eigen::Vector3d u_pf = potentialField(waypoint_, goal_, nearest, options_.gains,
                                               1.0 / (1.0 + stress(time_s)));
   const Eigen::Vector4d effort =
-      clampNorm4(options_.effort_brake_gain * effort_deviation, kMaxEffortInput);
+      clampNorm(options_.effort_brake_gain * effort_deviation, kMaxEffortInput);
   const Eigen::Vector3d u_bel =
       learner_.step(u_pf, environmentInformation(), effort, unitOrZero(last_move_));
 
