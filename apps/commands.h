@@ -21,5 +21,6 @@ void addPlanCommand(CLI::App& root, int& exit_code);
 void addCompareCommand(CLI::App& root, int& exit_code);
 void addRegressCommand(CLI::App& root, int& exit_code);
 void addFlyCommand(CLI::App& root, int& exit_code);
+void addTuneCommand(CLI::App& root, int& exit_code);
 
 }  // namespace limbic::app

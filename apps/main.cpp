@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   addCompareCommand(root, exit_code);
   addRegressCommand(root, exit_code);
   addFlyCommand(root, exit_code);
+  addTuneCommand(root, exit_code);
 
   try {
     root.parse(argc, argv);

@@ -17,3 +17,8 @@ target_link_libraries(limbic_control PUBLIC Eigen3::Eigen yaml-cpp)
 # The shipped parameter and gain files (os4_params.yaml, *_gains.yaml) are the defaults.
 target_compile_definitions(limbic_control PRIVATE
   LIMBIC_CONTROL_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+# limbic::control_tuning — offline gain fitting with Ceres, the optional integration of control.
+add_library(limbic_control_tuning gain_tuning.cpp)
+add_library(limbic::control_tuning ALIAS limbic_control_tuning)
+target_link_libraries(limbic_control_tuning PUBLIC limbic::control PRIVATE Ceres::ceres)

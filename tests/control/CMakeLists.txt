@@ -11,3 +11,8 @@ foreach(concept
     parameter_uncertainty)
   limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control)
 endforeach()
+
+# The optional Ceres integration has its own tests.
+foreach(concept gain_tuning shipped_pid_gains)
+  limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control_tuning)
+endforeach()

@@ -1,0 +1,194 @@
+// `limbic tune --controller pid|bel --scenario takeoff[,square...]`: fits a controller's gains
+// on simulated maneuvers with Ceres (control/gain_tuning.h) and writes the gains YAML and a
+// JSON report with the before/after cost and RMSE.
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "apps/commands.h"
+#include "control/gain_tuning.h"
+#include "control/yaml_fields.h"
+
+namespace limbic::app {
+
+namespace {
+
+struct TuneOptions {
+  std::string controller;
+  std::vector<std::string> scenarios;
+  std::vector<std::string> fixed_gains;
+  std::string params_file;
+  std::string init_file;
+  std::string out_file;
+  std::string report_file;
+  int max_iterations = 50;
+  double effort_weight = 0.0;
+  double relative_step = 1e-3;
+  bool quiet = false;
+};
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ",") + item;
+  return text;
+}
+
+/// The one command that reproduces this run, for the header of the written gains file.
+std::string commandLine(const TuneOptions& o) {
+  std::ostringstream text;
+  text << "limbic tune --controller " << o.controller << " --scenario " << joined(o.scenarios);
+  if (!o.params_file.empty()) text << " --params " << o.params_file;
+  if (!o.init_file.empty()) text << " --init " << o.init_file;
+  if (!o.fixed_gains.empty()) text << " --fix " << joined(o.fixed_gains);
+  text << " --max-iterations " << o.max_iterations;
+  if (o.effort_weight > 0.0) text << " --effort-weight " << o.effort_weight;
+  if (o.relative_step != 1e-3) text << " --relative-step " << o.relative_step;
+  text << " --out " << o.out_file;
+  return text.str();
+}
+
+ControllerGains initialGains(const TuneOptions& o) {
+  if (o.init_file.empty()) return defaultControllerGains(o.controller);
+  ControllerGains gains = loadControllerGains(o.init_file);
+  if (gains.controller != o.controller) {
+    throw std::invalid_argument(o.init_file + ": gains for '" + gains.controller + "', not '" + o.controller + "'");
+  }
+  return gains;
+}
+
+std::vector<Scenario> tuningScenarios(const std::vector<std::string>& names) {
+  if (names.empty()) throw std::invalid_argument("tune: --scenario is required (takeoff|square|disturbance|uncertainty)");
+  std::vector<Scenario> scenarios;
+  for (const std::string& name : names) {
+    for (Scenario& s : makeScenarios(name)) scenarios.push_back(std::move(s));
+  }
+  return scenarios;
+}
+
+/// The fitted gains under a header saying how they were made. The starting file's YAML with the
+/// tuned fields replaced, so untouched fields keep their text (saveControllerGains would write
+/// them back from the controller, e.g. max_tilt_deg through radians) and the header survives.
+void writeGainsFile(const GainTuningResult& r, const TuneOptions& o) {
+  std::ofstream out(o.out_file);
+  if (!out) throw std::invalid_argument(o.out_file + ": cannot write gains file");
+  out << std::setprecision(6) << "# " << o.controller << " gains fitted by Ceres (limbic tune: bounded Levenberg-Marquardt,\n"
+      << "# central differences of the simulated flights) on " << joined(o.scenarios) << ": cost " << r.initial.cost
+      << " -> " << r.final.cost << ", RMSE " << r.initial.rmse_m << " -> " << r.final.rmse_m << " m, "
+      << r.iterations << " iterations, " << r.termination << ".\n"
+      << "# Schema: control/" << (o.controller == "pid" ? "pid_controller.h" : "belbic_controller.h")
+      << ". Reproduce from the repository root with:\n#   " << commandLine(o) << "\n"
+      << r.final_gains.gains << "\n";
+}
+
+nlohmann::json gainsJson(const std::vector<TunableGain>& tunables, const std::vector<double>& values) {
+  nlohmann::json json = nlohmann::json::object();
+  for (std::size_t i = 0; i < tunables.size(); ++i) json[tunables[i].name] = values[i];
+  return json;
+}
+
+nlohmann::json evaluationJson(const GainEvaluation& e) {
+  nlohmann::json flights = nlohmann::json::array();
+  for (const FlightResult& f : e.flights) {
+    flights.push_back({{"scenario", f.scenario},
+                       {"stable", f.metrics.stable},
+                       {"rmse_position_m", f.metrics.rmse_position_m},
+                       {"max_position_error_m", f.metrics.max_position_error_m},
+                       {"control_effort", f.metrics.control_effort}});
+  }
+  return flights;
+}
+
+void writeReport(const GainTuningResult& r, const TuneOptions& o) {
+  nlohmann::json bounds = nlohmann::json::object();
+  for (const TunableGain& t : r.tunables) bounds[t.name] = {{"lower", t.lower}, {"upper", t.upper}, {"fields", t.fields}};
+  const nlohmann::json report = {{"controller", o.controller},
+                                 {"scenarios", o.scenarios},
+                                 {"command", commandLine(o)},
+                                 {"effort_weight", o.effort_weight},
+                                 {"relative_step", o.relative_step},
+                                 {"initial_cost", r.initial.cost},
+                                 {"final_cost", r.final.cost},
+                                 {"initial_rmse_m", r.initial.rmse_m},
+                                 {"final_rmse_m", r.final.rmse_m},
+                                 {"iterations", r.iterations},
+                                 {"termination", r.termination},
+                                 {"solver_message", r.solver_message},
+                                 {"bounds", bounds},
+                                 {"initial_gains", gainsJson(r.tunables, r.initial_values)},
+                                 {"final_gains", gainsJson(r.tunables, r.final_values)},
+                                 {"initial_flights", evaluationJson(r.initial)},
+                                 {"final_flights", evaluationJson(r.final)}};
+  std::ofstream out(o.report_file);
+  if (!out) throw std::invalid_argument(o.report_file + ": cannot write report");
+  out << report.dump(2) << "\n";
+}
+
+void printResult(const GainTuningResult& r) {
+  std::cout << std::setprecision(6) << "cost " << r.initial.cost << " -> " << r.final.cost << "   RMSE "
+            << r.initial.rmse_m << " -> " << r.final.rmse_m << " m   " << r.iterations << " iterations, "
+            << r.termination << "\n";
+  for (std::size_t s = 0; s < r.final.flights.size(); ++s) {
+    std::cout << "  " << std::left << std::setw(20) << r.final.flights[s].scenario << " RMSE "
+              << r.initial.flights[s].metrics.rmse_position_m << " -> " << r.final.flights[s].metrics.rmse_position_m
+              << " m" << (r.final.flights[s].metrics.stable ? "" : " (UNSTABLE)") << "\n";
+  }
+  for (std::size_t i = 0; i < r.tunables.size(); ++i) {
+    std::cout << "  " << std::left << std::setw(14) << r.tunables[i].name << r.initial_values[i] << " -> "
+              << r.final_values[i] << "\n";
+  }
+}
+
+int runTune(TuneOptions options) {
+  const QuadrotorParams nominal = loadQuadrotorParams(
+      options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file);
+  const ControllerGains initial = initialGains(options);
+  const std::vector<Scenario> scenarios = tuningScenarios(options.scenarios);
+  GainTuningOptions tuning;
+  tuning.tunables = withoutGains(defaultTunableGains(options.controller), options.fixed_gains);
+  tuning.effort_weight = options.effort_weight;
+  tuning.max_iterations = options.max_iterations;
+  tuning.relative_step = options.relative_step;
+  if (!options.quiet) {
+    tuning.progress = [](int iteration, double cost) {
+      std::cout << "iteration " << iteration << "  cost " << std::setprecision(6) << cost << std::endl;
+    };
+  }
+  const GainTuningResult result = tuneGains(initial, scenarios, nominal, tuning);
+  printResult(result);
+  if (!options.out_file.empty()) writeGainsFile(result, options);
+  if (!options.report_file.empty()) writeReport(result, options);
+  const bool failed = result.termination == "FAILURE" || !result.final.all_stable;
+  return failed ? kExitTaskFailed : kExitOk;
+}
+
+}  // namespace
+
+void addTuneCommand(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App* tune = root.add_subcommand(
+      "tune", "Fit controller gains to simulated maneuvers by nonlinear least squares (Ceres)");
+  tune->add_option("--controller", options->controller, "Controller whose gains to fit (pid|bel)")->required();
+  tune->add_option("--scenario", options->scenarios, "Comma-separated maneuvers fitted together (takeoff,square,...)")
+      ->delimiter(',')
+      ->required();
+  tune->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)");
+  tune->add_option("--init", options->init_file, "Starting gains YAML (default: the shipped gains)");
+  tune->add_option("--fix", options->fixed_gains,
+                   "Comma-separated tunable gains held at their start (e.g. altitude.ki; see the report's bounds)")
+      ->delimiter(',');
+  tune->add_option("--out", options->out_file, "Write the fitted gains YAML here");
+  tune->add_option("--report", options->report_file, "Write the JSON report here");
+  tune->add_option("--max-iterations", options->max_iterations, "Solver iterations")->capture_default_str();
+  tune->add_option("--effort-weight", options->effort_weight, "Weight of the control-effort residual [m²/N²]")
+      ->capture_default_str();
+  tune->add_option("--relative-step", options->relative_step, "Central-difference step relative to each gain")
+      ->capture_default_str();
+  tune->add_flag("--quiet", options->quiet, "No per-iteration progress");
+  tune->callback([options, &exit_code] { exit_code = runTune(*options); });
+}
+
+}  // namespace limbic::app
