@@ -201,6 +201,14 @@ std::optional<PathViolation> CollisionChecker::firstViolation(
   }
   QueryScope at_time = scope;
   at_time.time_s = time_a_s;
+  // A cheap certificate first: one distance query whose free ball around the midpoint holds
+  // the whole segment (with the sweep margin) saves the capsule sweep, whose bounding-volume
+  // fit dominates short segments.
+  const double half_length_m = 0.5 * (b - a).norm();
+  QueryScope near_midpoint = at_time;
+  near_midpoint.max_range_m = std::min(scope.max_range_m, 2.0 * half_length_m + 1.0);
+  const ClearanceResult mid = nearest(0.5 * (a + b), near_midpoint, time_a_s);
+  if (mid.distance_m > half_length_m + BodyModel::kSweepMargin_m) return std::nullopt;
   if (!sweptCollides(a, b, at_time)) return std::nullopt;
   // The exact check found contact; locate it as sampling would, or where it is deepest.
   if (auto sampled = sampledViolation(a, b, time_a_s, time_b_s, scope, segment)) return sampled;

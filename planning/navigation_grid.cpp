@@ -44,6 +44,8 @@ struct FreeBall {
   Eigen::Vector3d centre;
   double radius_m;
   bool contains(const Eigen::Vector3d& p) const { return (p - centre).norm() < radius_m; }
+  /// Radius of the free ball around p (inside this one) that this ball guarantees.
+  double freeRadiusAt(const Eigen::Vector3d& p) const { return radius_m - (p - centre).norm(); }
 };
 
 struct OpenEntry {
@@ -166,7 +168,8 @@ class GridSearch {
   }
 
   /// A move between two free cells: certified when one cell's ball holds both ends (the
-  /// segment then lies in the ball), checked with the geometry service otherwise.
+  /// segment then lies in the ball) or when the free balls the two centres are known to have
+  /// together cover the segment; checked with the geometry service otherwise.
   bool moveFree(std::int32_t from, std::int32_t to) {
     const std::int32_t a = knowledge_[from];
     const std::int32_t b = knowledge_[to];
@@ -174,6 +177,7 @@ class GridSearch {
     const Eigen::Vector3d pa = grid_.centre(grid_.cellAt(static_cast<std::size_t>(from)));
     const Eigen::Vector3d pb = grid_.centre(grid_.cellAt(static_cast<std::size_t>(to)));
     if (a == b || balls_[a].contains(pb) || balls_[b].contains(pa)) return true;
+    if (balls_[a].freeRadiusAt(pa) + balls_[b].freeRadiusAt(pb) > (pb - pa).norm()) return true;
     return segmentFree(pa, pb);
   }
 
