@@ -1,0 +1,11 @@
+#!/bin/sh
+# Regenerates everything README.md quotes, from the repository root after building:
+#   results/regenerate.sh [path/to/limbic]
+# control/  the seed's chapter-2 scenarios, BELBIC vs the Ceres-fitted PID (a few seconds)
+# codesign/ the co-design demo (the README's main command) in the moving-obstacle world
+# compare/  the seed's Table 6.2, measured: every planner on every static world (~6 minutes)
+set -eu
+LIMBIC=${1:-build/apps/limbic}
+"$LIMBIC" fly --scenario all --controller bel,pid --out results/control
+"$LIMBIC" fly worlds/moving.yaml --controller bel,pid --out results/codesign
+results/compare/regenerate.sh "$LIMBIC"
