@@ -11,3 +11,10 @@ add_test(NAME limbic_world_bad_names_file_and_field
          COMMAND $<TARGET_FILE:limbic> world ${PROJECT_SOURCE_DIR}/tests/data/bad_world_unknown_motion.yaml)
 set_tests_properties(limbic_world_bad_names_file_and_field PROPERTIES
   PASS_REGULAR_EXPRESSION "bad_world_unknown_motion.yaml: moving_obstacles\\[0\\]\\.motion\\.type: unknown motion 'zigzag'")
+
+# `limbic tune`: an unknown scenario or a file that is no gains file is bad input (exit 2).
+add_test(NAME limbic_tune_unknown_scenario_exits_2
+         COMMAND sh -c "\"$0\" tune --controller pid --scenario hover; test $? -eq 2" $<TARGET_FILE:limbic>)
+add_test(NAME limbic_tune_bad_gains_file_exits_2
+         COMMAND sh -c "\"$0\" tune --controller pid --scenario takeoff --init \"$1\"; test $? -eq 2"
+                 $<TARGET_FILE:limbic> ${PROJECT_SOURCE_DIR}/tests/data/bad_world_unknown_motion.yaml)
