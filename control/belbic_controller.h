@@ -11,8 +11,9 @@
 /// turns X/Y errors into the desired roll and pitch that the roll/pitch BEL units track. Its
 /// integral term holds position against a steady wind.
 ///
-/// Behaviour to expect (seed eq. 2.19: after learning MO = ES): with the shipped gains the ES
-/// law is the PID's law, so a learned BELBIC flies like that PID, and the difference lies in
+/// Behaviour to expect (seed eq. 2.19: after learning MO = ES): with the shipped (hand-set) gains
+/// the ES law is the hand-tuned PID's law (pid_handset_gains.yaml; the default PID is a Ceres
+/// refit of it), so a learned BELBIC flies like that PID, and the difference lies in
 /// learning. Each update contracts by K·SI² (Theorem 1), so a unit learns fast from large errors
 /// and slowly from small ones: after the disturbance scenario the roll and pitch units have
 /// reached their target gain (V + V_th − W ≈ 1.0-1.1), the altitude unit ≈ 0.5 and the yaw unit
