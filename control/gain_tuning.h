@@ -56,7 +56,7 @@ std::vector<double> gainValues(const ControllerGains& gains, const std::vector<T
 
 struct GainTuningOptions {
   std::vector<TunableGain> tunables;  ///< empty: defaultTunableGains(controller)
-  double effort_weight = 0.0;         ///< w of the effort residual [m²/N²]
+  double effort_weight = 0.0;         ///< w of the effort residual [m² per N² or (N·m)²]
   int max_iterations = 50;            ///< Levenberg-Marquardt iterations
   /// Central-difference step relative to each value. Large enough that a step moves the
   /// flight across many of the kinks (clamps, rotor saturation) rather than onto one.
