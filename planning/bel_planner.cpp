@@ -55,6 +55,24 @@ bool BelWaypointLearner::learningRatesStable() const {
                      [](const BelUnit<3>& u) { return u.learningRateViolations() == 0; });
 }
 
+void requireTheorem8(const BelPlannerGains& gains) {
+  // Largest per-axis inputs the planner feeds one unit: |U_PF,a| <= 2, |Υ_a| <= 1 and the
+  // effort channel <= Σ K_SI^i (normalised efforts of at most unit norm).
+  const auto& k = gains.k_si;
+  const double pf = 2.0 * std::abs(k[4]);
+  const double ei = std::abs(k[5]);
+  const double effort = std::abs(k[0]) + std::abs(k[1]) + std::abs(k[2]) + std::abs(k[3]);
+  const double si_squared = pf * pf + ei * ei + effort * effort;
+  const double max_squared = std::max({pf * pf, ei * ei, effort * effort});
+  // Theorem 8 / 1: |1 − K·SI²| < 1, with the amygdala also seeing the thalamic input max SI.
+  if (!(gains.k_v > 0.0) || gains.k_v * (si_squared + max_squared) >= 2.0)
+    throw std::invalid_argument("bel planner: k_v = " + formatParam(gains.k_v) +
+                                " breaks Theorem 8's |1 - K_v SI^2| < 1 for these K_SI gains");
+  if (!(gains.k_w > 0.0) || gains.k_w * si_squared >= 2.0)
+    throw std::invalid_argument("bel planner: k_w = " + formatParam(gains.k_w) +
+                                " breaks Theorem 8's |1 - K_w SI^2| < 1 for these K_SI gains");
+}
+
 Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& goal,
                                const ClearanceResult& clearance, const BelPlannerGains& gains,
                                double attraction_scale) {
@@ -74,6 +92,7 @@ BelPlanner::BelPlanner(BelPlannerOptions options) : options_(options) {
     throw std::invalid_argument("bel planner: step, max_step and lookahead must be positive");
   if (options_.stall_iterations == 0)
     throw std::invalid_argument("bel planner: stall_iterations must be at least 1");
+  requireTheorem8(options_.gains);
 }
 
 namespace {
@@ -108,7 +127,7 @@ class OfflineSearch {
  private:
   /// One iteration of Algorithm 5's high level; a status when the search must stop.
   std::optional<PlannerStatus> advance() {
-    const Eigen::Vector3d& p = path_.back();
+    const Eigen::Vector3d p = path_.back();
     ++checks_;
     const ClearanceResult clearance = checker_.clearance(p, sensingScope());
     // Moves shorter than this stay in the free ball around p, and keep kClearanceFloor_m from
@@ -135,7 +154,7 @@ class OfflineSearch {
   }
 
   void moveBy(const Eigen::Vector3d& delta) {
-    const Eigen::Vector3d& p = path_.back();
+    const Eigen::Vector3d p = path_.back();
     const Eigen::Vector3d next = p + delta;
     if (delta.norm() < free_radius_m_ || checkedSegmentFree(p, next)) path_.push_back(next);
   }
@@ -155,15 +174,23 @@ class OfflineSearch {
     best_progress_ = std::numeric_limits<double>::infinity();
     if (!follower_) return buildRoute();
     const Eigen::Vector3d on_route = follower_->current();
-    if (!checkedSegmentFree(path_.back(), on_route))
-      return PlannerStatus::kApproximateSolution;
+    if (!checkedSegmentFree(path_.back(), on_route)) {
+      // The nearest route vertex is behind a corner: route again from here and take the
+      // route itself, every move of which is free by construction.
+      if (const auto failure = buildRoute()) return failure;
+      path_.insert(path_.end(), route_.points.begin(), route_.points.end());
+      return std::nullopt;
+    }
     path_.push_back(on_route);
     follower_->advancePastCurrent();
     return std::nullopt;
   }
 
   std::optional<PlannerStatus> buildRoute() {
-    route_ = routeCoarseToFine(checker_, options_.grid, path_.back(), problem_.goal);
+    NavigationGridOptions grid = options_.grid;
+    grid.deadline = start_time_ + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(problem_.time_limit_s));
+    route_ = routeCoarseToFine(checker_, grid, path_.back(), problem_.goal);
     checks_ += route_.collision_checks;
     if (route_.status == RouteStatus::kNoRoute) return PlannerStatus::kInfeasible;
     if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
@@ -186,7 +213,7 @@ class OfflineSearch {
     if (path_.back() != problem_.goal) path_.push_back(problem_.goal);
     if (options_.shortcut) checks_ += shortcutPath(checker_, path_);
     // Never report a path that fails the geometry service's check as a success.
-    checks_ += path_.size();
+    checks_ += path_.size() - 1;  // one per segment
     const bool valid = !checker_.validatePath(path_);
     return finish(valid ? PlannerStatus::kExactSolution : PlannerStatus::kApproximateSolution,
                   std::move(path_));
@@ -240,6 +267,8 @@ PlanResult BelPlanner::solve(const PlanningProblem& problem) {
   return OfflineSearch(options_, problem).run();
 }
 
+namespace {
+
 /// Visits every named parameter of the options, so reading and listing share one table.
 template <typename Options, typename F>
 void forEachParam(Options& o, const F& f) {
@@ -261,6 +290,8 @@ void forEachParam(Options& o, const F& f) {
   f("cell_size", o.grid.cell_size_m);
   f("heuristic_weight", o.grid.heuristic_weight);
 }
+
+}  // namespace
 
 PlannerParams BelPlanner::params() const {
   PlannerParams listed;

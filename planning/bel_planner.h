@@ -5,7 +5,8 @@
 /// Bookkeeping the seed leaves open, chosen here:
 /// - One BEL unit per axis (x, y, z), each with three sensory channels:
 ///     SI_a = [ K_SI^5 · U_PF,a ,  K_SI^6 · Υ(EI)_a ,  Σ_i K_SI^i · U_i,a ]
-///   the potential field, the environment information and the control-effort channel.
+///   the potential field, the environment information and the control-effort channel, whose
+///   value is −(Σ_i K^i |U_i|)·b_a with b the waypoint's last direction of travel (a brake).
 ///   ES_a is the same sum with the K_ES gains (eq. 6.14). The unit's output is
 ///   u_BEL,a = Σ_l (V_l − W_l) SI_l (eq. 6.15, W×SI as in Algorithm 5), and it learns so that
 ///   MO → ES (eq. 6.16, Theorem 8). The step to the next waypoint is u_BEL scaled by step_m.
@@ -17,8 +18,9 @@
 /// - The control-effort channel carries the low-level controller's effort U1..U4 (online
 ///   co-design): a hard-working controller slows the waypoint down along its direction of travel,
 ///   so the plan never runs away from the vehicle. Offline there is no controller and it is zero.
-/// Every waypoint is joined to the previous one by a checked segment, and the final path is
-/// validated as a whole before it is returned as a success.
+/// Every waypoint move is certified by one FCL query: the body's clearance at its start (the
+/// move stays in that free ball) or a segment check; shortcuts keep only checked segments; and
+/// the final path is validated as a whole before it is returned as a success.
 
 #include <Eigen/Core>
 #include <array>
@@ -77,6 +79,10 @@ class BelWaypointLearner {
   BelPlannerGains gains_;
   std::array<BelUnit<3>, 3> units_;
 };
+
+/// Throws std::invalid_argument unless the learning rates satisfy Theorem 8's |1 − K·SI²| < 1
+/// for the largest sensory inputs these gains can produce.
+void requireTheorem8(const BelPlannerGains& gains);
 
 /// Potential field U_PF at p (attractive + repulsive, eq. 6.13's fifth term); each part is at
 /// most of unit length. `attraction_scale` in [0, 1] weakens the attraction (online stress).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "planning/route_follower.h"
@@ -47,6 +48,18 @@ bool attitudeDiverged(const QuadrotorState& state) {
          std::abs(state.euler()[1]) > kMaxTilt_rad;
 }
 
+/// The planner keeps the safety margin everywhere, so start and goal must have it too.
+void requireFreeWithMargin(const std::shared_ptr<const World>& world, double radius_m,
+                           double margin_m, const Eigen::Vector3d& p, const std::string& what) {
+  const CollisionChecker checker(world, RobotBody::sphere(radius_m + margin_m));
+  if (!checker.pointFree(p)) {
+    std::ostringstream message;
+    message << "co-design: " << what << " (" << p.transpose() << ") is outside the bounds or "
+            << "closer than the robot radius + the " << margin_m << " m safety margin to an obstacle";
+    throw std::invalid_argument(message.str());
+  }
+}
+
 }  // namespace
 
 OnlineBelPlanner::OnlineBelPlanner(std::shared_ptr<const World> world, double robot_radius_m,
@@ -58,10 +71,14 @@ OnlineBelPlanner::OnlineBelPlanner(std::shared_ptr<const World> world, double ro
       waypoint_(start),
       learner_(options.gains),
       sensed_(options.sensing_range_m, 0.5 * options.sensing_range_m) {
+  requireTheorem8(options.gains);
   if (!(options.sensing_range_m > 0.0) || !(options.cruise_speed_mps > 0.0) ||
-      !(options.leash_m > 0.0) || options.safety_margin_m < 0.0)
+      !(options.leash_m > 0.0) || !(options.safety_margin_m >= 0.0) ||
+      !(options.lookahead_m > 0.0) || !(options.replan_period_s > 0.0) ||
+      !(options.stress_time_s > 0.0) || !(options.evasion_horizon_s >= 0.0))
     throw std::invalid_argument(
-        "co-design: sensing range, cruise speed and leash must be positive, margin >= 0");
+        "co-design: sensing range, cruise speed, leash, look-ahead, replan period and stress "
+        "time must be positive, margin and evasion horizon >= 0");
 }
 
 void OnlineBelPlanner::refreshRoute(double time_s) {
@@ -75,8 +92,8 @@ void OnlineBelPlanner::refreshRoute(double time_s) {
     follower_.emplace(route.points);
     best_to_go_m_ = std::numeric_limits<double>::infinity();  // progress is measured anew
   } else if (route.status == RouteStatus::kNoRoute) {
-    // With unsensed space assumed free, no route means the sensed obstacles enclose the goal
-    // or the waypoint: a proof, not a guess.
+    // With unsensed space assumed free, no route on the finest grid means the sensed obstacles
+    // enclose the goal or the waypoint, to the grid's resolution.
     reachable_ = false;
   }
 }
@@ -171,7 +188,10 @@ void OnlineBelPlanner::tryMove(const Eigen::Vector3d& delta, const Eigen::Vector
   const double into_m = std::min(0.0, delta.dot(clearance.direction));
   const Eigen::Vector3d slide = delta - into_m * clearance.direction;
   const Eigen::Vector3d back_off = delta.norm() * clearance.direction;
-  for (const Eigen::Vector3d& move : {delta, slide, back_off}) {
+  const int candidates = clearance.found ? 3 : 1;  // no obstacle near: nothing to slide along
+  const Eigen::Vector3d moves[3] = {delta, slide, back_off};
+  for (int i = 0; i < candidates; ++i) {
+    const Eigen::Vector3d& move = moves[i];
     if (move.squaredNorm() == 0.0) continue;
     const Eigen::Vector3d next = waypoint_ + move;
     // The waypoint may not run away from the vehicle, but may always come back towards it.
@@ -193,8 +213,8 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
                            const Controller& controller, const QuadrotorParams& nominal,
                            const CoDesignOptions& options) {
   const CollisionChecker body_checker(world, RobotBody::sphere(robot_radius_m));
-  if (!body_checker.pointFree(start)) throw std::invalid_argument("co-design: start is not free");
-  if (!body_checker.pointFree(goal)) throw std::invalid_argument("co-design: goal is not free");
+  requireFreeWithMargin(world, robot_radius_m, options.safety_margin_m, start, "start");
+  requireFreeWithMargin(world, robot_radius_m, options.safety_margin_m, goal, "goal");
 
   ClosedLoopSimulator sim(nominal, nominal, controller.clone(), options.simulation);
   sim.reset(hoverState(sim.plant(), start));

@@ -38,7 +38,7 @@ struct CoDesignOptions {
   double lookahead_m = 1.5;              ///< Υ(EI) look-ahead along the route
   double replan_period_s = 1.0;          ///< the route is refreshed with what was sensed
   double evasion_horizon_s = 1.5;        ///< a moving obstacle this close in time is evaded
-  double stress_time_s = 2.0;            ///< stall time that doubles the weight of Υ(EI)
+  double stress_time_s = 2.0;            ///< stall time that halves the goal's attraction
   double max_stress = 4.0;
   double goal_tolerance_m = 0.15;        ///< success: vehicle this close to the goal ...
   double settle_speed_mps = 0.2;         ///< ... and this slow

@@ -1,6 +1,7 @@
 #include "planning/navigation_grid.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -78,13 +79,16 @@ class GridSearch {
     const auto start_cell = grid_.cellOf(start);
     goal_cell_ = grid_.cellOf(goal);
     goal_ = goal;
-    if (!start_cell || !goal_cell_) return std::move(result_);
+    if (!start_cell || !goal_cell_) {
+      result_.status = RouteStatus::kBudgetExhausted;  // outside the grid: no proof either way
+      return std::move(result_);
+    }
     seed(start, *start_cell);
     while (!open_.empty()) {
       const OpenEntry top = open_.top();
       open_.pop();
       if (!accept(top)) continue;
-      if (++result_.expanded_cells > grid_.options_.max_expansions) {
+      if (++result_.expanded_cells > grid_.options_.max_expansions || pastDeadline()) {
         result_.status = RouteStatus::kBudgetExhausted;
         return std::move(result_);
       }
@@ -97,6 +101,12 @@ class GridSearch {
 
  private:
   using Cell = NavigationGrid::Cell;
+
+  bool pastDeadline() const {
+    constexpr std::size_t kClockEvery = 1024;  // expansions between clock reads
+    return result_.expanded_cells % kClockEvery == 0 &&
+           std::chrono::steady_clock::now() > grid_.options_.deadline;
+  }
 
   /// Seeds the cells near the start that a checked segment joins to it, nearest ring first.
   void seed(const Eigen::Vector3d& start, const Cell& start_cell) {
@@ -243,9 +253,11 @@ NavigationGrid::NavigationGrid(const CollisionChecker& checker, NavigationGridOp
 }
 
 std::optional<NavigationGrid::Cell> NavigationGrid::cellOf(const Eigen::Vector3d& p) const {
+  if (!checker_.world().bounds().contains(p)) return std::nullopt;
+  // The cells stop short of the upper bounds by less than a cell; points there belong to the
+  // last cell (they are joined to its centre by a checked segment).
   const Cell c = ((p - origin_) / cell_size_m_).array().floor().cast<int>().matrix();
-  if (!inside(c)) return std::nullopt;
-  return c;
+  return c.cwiseMax(0).cwiseMin(dims_ - Cell::Ones());
 }
 
 Eigen::Vector3d NavigationGrid::centre(const Cell& c) const {
@@ -283,6 +295,11 @@ bool SensedRegion::contains(const Eigen::Vector3d& p) const {
 
 GridRoute NavigationGrid::route(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                 const QueryScope& scope, const SensedRegion* sensed) const {
+  if (cellCount() > options_.max_cells) {
+    GridRoute too_fine;
+    too_fine.status = RouteStatus::kBudgetExhausted;
+    return too_fine;
+  }
   return GridSearch(*this, scope, sensed).run(start, goal);
 }
 

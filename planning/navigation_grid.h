@@ -8,6 +8,7 @@
 /// the planner's sensory input points out of a trap instead of into it.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -22,8 +23,10 @@ struct NavigationGridOptions {
   /// A* heuristic inflation; > 1 expands far fewer cells for a slightly longer route, which the
   /// planner's shortcutting takes back.
   double heuristic_weight = 1.5;
-  /// Budget of expanded cells; exhausting it is a timeout, not a proof of infeasibility.
+  /// Budgets; exhausting one is a timeout, not a proof of infeasibility.
   std::size_t max_expansions = 2'000'000;
+  std::size_t max_cells = 20'000'000;  ///< ~13 bytes each; a finer grid is not searched
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 enum class RouteStatus { kFound, kNoRoute, kBudgetExhausted };

@@ -22,7 +22,7 @@ using Path = std::vector<Eigen::Vector3d>;
 enum class PlannerStatus {
   kExactSolution,        ///< path from start to within goal tolerance, every segment checked
   kApproximateSolution,  ///< best effort that stops short of the goal; never a success
-  kTimeout,              ///< time or iteration budget spent with nothing to return
+  kTimeout,              ///< time or iteration budget spent; any path is partial
   kInfeasible,           ///< the planner proved (to its resolution) that no path exists
   kInvalidInput,         ///< start or goal outside the bounds or in collision
 };

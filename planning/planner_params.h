@@ -2,6 +2,7 @@
 /// \file
 /// Reading and listing planner parameters given by name as strings (`--param step=0.4`).
 
+#include <charconv>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -17,10 +18,10 @@ std::string formatParam(const T& value) {
   if constexpr (std::is_same_v<T, bool>) {
     return value ? "1" : "0";
   } else {
-    std::ostringstream out;
-    out.precision(12);
-    out << value;
-    return out.str();
+    // The shortest text that reads back to the same value.
+    char text[32];
+    const auto written = std::to_chars(text, text + sizeof(text), value);
+    return std::string(text, written.ptr);
   }
 }
 

@@ -29,7 +29,7 @@ class RouteFollower {
     double remaining = lookahead_m;
     for (std::size_t i = progress_; i + 1 < route_.size(); ++i) {
       const double segment = (route_[i + 1] - route_[i]).norm();
-      if (segment >= remaining)
+      if (segment > 0.0 && segment >= remaining)
         return route_[i] + (route_[i + 1] - route_[i]) * (remaining / segment);
       remaining -= segment;
     }

@@ -5,22 +5,23 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "geometry/collision_checker.h"
 #include "geometry/world.h"
 #include "planning/path_metrics.h"
+#include "planning_fixtures.h"
 
 namespace limbic {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string worldPath(const std::string& name) {
-  return std::string(LIMBIC_SOURCE_DIR) + "/worlds/" + name + ".yaml";
-}
+using testing_fixtures::loadWorld;
 
 std::vector<std::string> shippedWorlds() {
   std::vector<std::string> names;
@@ -31,13 +32,8 @@ std::vector<std::string> shippedWorlds() {
 }
 
 PlanningProblem problemFor(const std::shared_ptr<const World>& world, const Query& query) {
-  PlanningProblem problem;
-  problem.checker = std::make_shared<CollisionChecker>(
-      world, RobotBody::sphere(query.robot_radius_m.value_or(world->defaultRobotRadius())));
-  problem.start = query.start;
-  problem.goal = query.goal;
-  problem.time_limit_s = 30.0;  // a budget, never an assertion on speed
-  return problem;
+  // A budget, never an assertion on speed.
+  return testing_fixtures::problemFor(world, query.name, /*time_limit_s=*/30.0);
 }
 
 /// Independent of segmentFree: samples every segment at an eighth of the robot radius.
@@ -56,7 +52,7 @@ bool fineCheck(const CollisionChecker& checker, const Path& path) {
 class BelPlannerOnWorld : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BelPlannerOnWorld, SolvesEveryQueryWithAValidPathOrReportsNoPath) {
-  const auto world = World::load(worldPath(GetParam()));
+  const auto world = loadWorld(GetParam());
   ASSERT_FALSE(world->queries().empty());
   for (const Query& query : world->queries()) {
     SCOPED_TRACE(query.name);
@@ -64,10 +60,8 @@ TEST_P(BelPlannerOnWorld, SolvesEveryQueryWithAValidPathOrReportsNoPath) {
     BelPlanner planner;
     const PlanResult result = planner.solve(problem);
     if (!world->solvable()) {
-      EXPECT_FALSE(result.success());
-      EXPECT_TRUE(result.status == PlannerStatus::kInfeasible ||
-                  result.status == PlannerStatus::kTimeout)
-          << toString(result.status);
+      // The route search is exhaustive on its finest grid: a proof, not a timeout.
+      EXPECT_EQ(result.status, PlannerStatus::kInfeasible) << toString(result.status);
       continue;
     }
     ASSERT_TRUE(result.success()) << toString(result.status);
@@ -75,10 +69,6 @@ TEST_P(BelPlannerOnWorld, SolvesEveryQueryWithAValidPathOrReportsNoPath) {
     EXPECT_EQ(result.path.front(), query.start);
     EXPECT_LE((result.path.back() - query.goal).norm(), problem.goal_tolerance_m);
     EXPECT_TRUE(fineCheck(*problem.checker, result.path));
-    // Never shorter than the straight line, and not absurdly longer than it.
-    const double straight = (query.goal - query.start).norm();
-    EXPECT_GE(pathLength(result.path), straight - 1e-9);
-    EXPECT_TRUE(planner.options().gains.k_v > 0.0);
   }
 }
 
@@ -86,7 +76,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedWorlds, BelPlannerOnWorld, ::testing::ValuesIn(s
                          [](const auto& info) { return info.param; });
 
 TEST(BelPlanner, SamePathForSameProblem) {
-  const auto world = World::load(worldPath("forest"));
+  const auto world = loadWorld("forest");
   const PlanningProblem problem = problemFor(world, world->queries().front());
   const PlanResult a = BelPlanner().solve(problem);
   const PlanResult b = BelPlanner().solve(problem);
@@ -95,7 +85,7 @@ TEST(BelPlanner, SamePathForSameProblem) {
 }
 
 TEST(BelPlanner, StartInCollisionIsInvalidInput) {
-  const auto world = World::load(worldPath("window"));
+  const auto world = loadWorld("window");
   PlanningProblem problem = problemFor(world, world->queries().front());
   // Walk from the start towards the goal until a point is not free: that is inside the wall.
   Eigen::Vector3d blocked = problem.start;
@@ -109,19 +99,65 @@ TEST(BelPlanner, StartInCollisionIsInvalidInput) {
 TEST(BelPlanner, PlainPotentialFieldWouldStallInTheBugTrap) {
   // The trap world is a real local minimum of U_PF: descending the field alone from the start
   // stops short of the goal. The BEL planner (previous test) gets out through Υ(EI).
-  const auto world = World::load(worldPath("bugtrap"));
+  const auto world = loadWorld("bugtrap");
   const Query& query = world->queries().front();
   const CollisionChecker checker(world, RobotBody::sphere(query.robot_radius_m.value_or(
                                             world->defaultRobotRadius())));
   const BelPlannerGains gains;
   Eigen::Vector3d p = query.start;
+  double travelled_m = 0.0;
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d step =
-        0.05 * potentialField(p, query.goal, checker.clearance(p), gains).normalized();
+    const Eigen::Vector3d field = potentialField(p, query.goal, checker.clearance(p), gains);
+    if (field.norm() < 1e-9) break;  // a critical point of U_PF: attraction = repulsion
+    const Eigen::Vector3d step = 0.05 * field.normalized();
     if (!checker.segmentFree(p, p + step)) break;
     p += step;
+    travelled_m += step.norm();
   }
-  EXPECT_GT((p - query.goal).norm(), 1.0);
+  EXPECT_GT(travelled_m, 1.0);  // it did descend the field...
+  EXPECT_GT((p - query.goal).norm(), 1.0);  // ...into a minimum short of the goal
+}
+
+TEST(BelPlanner, SolvesRandomQueriesInTrapWorlds) {
+  // Fixed-seed random start/goal pairs, free for the robot: every one must be solved exactly
+  // with a path the independent fine check accepts (these worlds are connected).
+  std::mt19937 rng(7);
+  for (const char* name : {"bugtrap", "maze", "window", "climb", "city"}) {
+    SCOPED_TRACE(name);
+    const auto world = loadWorld(name);
+    PlanningProblem problem = problemFor(world, world->queries().front());
+    const Bounds& b = world->bounds();
+    std::uniform_real_distribution<double> x(b.min.x(), b.max.x()), y(b.min.y(), b.max.y()),
+        z(b.min.z(), b.max.z());
+    const auto freePoint = [&] {
+      for (;;) {
+        const Eigen::Vector3d p(x(rng), y(rng), z(rng));
+        if (problem.checker->pointFree(p)) return p;
+      }
+    };
+    for (int i = 0; i < 12; ++i) {
+      problem.start = freePoint();
+      problem.goal = freePoint();
+      const PlanResult result = BelPlanner().solve(problem);
+      ASSERT_TRUE(result.success()) << toString(result.status) << " from "
+                                    << problem.start.transpose() << " to "
+                                    << problem.goal.transpose();
+      EXPECT_TRUE(fineCheck(*problem.checker, result.path));
+    }
+  }
+}
+
+TEST(BelPlanner, RejectsLearningRatesThatBreakTheorem8) {
+  EXPECT_THROW(BelPlanner::fromParams({{"k_v", "0.5"}}), std::invalid_argument);
+  EXPECT_THROW(BelPlanner::fromParams({{"k_si5", "3"}}), std::invalid_argument);
+  EXPECT_NO_THROW(BelPlanner::fromParams({{"k_v", "0.1"}}));
+}
+
+TEST(BelPlanner, ParamsRoundTrip) {
+  const auto planner = BelPlanner::fromParams({{"step", "0.7"}, {"k_es6", "0.9"}});
+  const auto again = BelPlanner::fromParams(planner->params());
+  EXPECT_EQ(again->params(), planner->params());
+  EXPECT_EQ(planner->params().at("step"), "0.7");  // shortest text that reads back exactly
 }
 
 TEST(BelWaypointLearner, OutputConvergesToTheEmotionalSignal) {

@@ -47,6 +47,7 @@ TEST_P(CoDesignFlight, ReachesTheGoalWithoutTouchingAnything) {
   // the planner keeps would mean the co-design is not working as one loop.
   EXPECT_LT(result.rmse_to_path_m, 0.15);
   const auto world = shippedWorld(GetParam().world);
+  ASSERT_FALSE(result.log.empty());
   EXPECT_LT((result.log.back().position_m - world->queries().front().goal).norm(), 0.2);
 }
 
@@ -79,14 +80,26 @@ TEST(CoDesign, SealedGoalIsReportedUnreachableBeforeTheTimeLimit) {
   EXPECT_LT(result.log.back().time_s, options.max_flight_time_s);
 }
 
-TEST(CoDesign, StartInCollisionIsRejected) {
-  const auto world = shippedWorld("forest");
+TEST(CoDesign, StartOrGoalWithoutTheSafetyMarginIsRejected) {
+  const auto world = shippedWorld("window");
+  const Query& query = world->queries().front();
   const QuadrotorParams nominal = nominalParams();
   const auto controller = makeController(defaultControllerGains("bel"), nominal);
-  const Eigen::Vector3d out_of_bounds(1.0, 1.0, -1.0);
-  EXPECT_THROW(flyCoDesign(world, 0.3, out_of_bounds, world->queries().front().goal,
-                           *controller, nominal),
-               std::invalid_argument);
+  const CoDesignOptions options;
+  // Walk towards the wall until the body plus margin touches it, then until the body does.
+  const CollisionChecker body(world, RobotBody::sphere(0.3));
+  const CollisionChecker padded(world, RobotBody::sphere(0.3 + options.safety_margin_m));
+  Eigen::Vector3d near_wall = query.start;
+  while (padded.pointFree(near_wall)) near_wall.x() += 0.01;
+  ASSERT_TRUE(body.pointFree(near_wall));
+  Eigen::Vector3d in_wall = near_wall;
+  while (body.pointFree(in_wall)) in_wall.x() += 0.01;
+  for (const Eigen::Vector3d& start : {near_wall, in_wall, Eigen::Vector3d(1.0, 1.0, -1.0)}) {
+    EXPECT_THROW(flyCoDesign(world, 0.3, start, query.goal, *controller, nominal, options),
+                 std::invalid_argument);
+    EXPECT_THROW(flyCoDesign(world, 0.3, query.start, start, *controller, nominal, options),
+                 std::invalid_argument);
+  }
 }
 
 }  // namespace
