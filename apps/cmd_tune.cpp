@@ -183,7 +183,7 @@ void addTuneCommand(CLI::App& root, int& exit_code) {
   tune->add_option("--out", options->out_file, "Write the fitted gains YAML here");
   tune->add_option("--report", options->report_file, "Write the JSON report here");
   tune->add_option("--max-iterations", options->max_iterations, "Solver iterations")->capture_default_str();
-  tune->add_option("--effort-weight", options->effort_weight, "Weight of the control-effort residual [m²/N²]")
+  tune->add_option("--effort-weight", options->effort_weight, "Weight of the control-effort residual [m² per N² or (N·m)²]")
       ->capture_default_str();
   tune->add_option("--relative-step", options->relative_step, "Central-difference step relative to each gain")
       ->capture_default_str();
