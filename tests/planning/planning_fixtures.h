@@ -1,5 +1,9 @@
 #pragma once
 // Shipped worlds and problems for the OMPL, compare and regress tests.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -31,6 +35,16 @@ inline PlanningProblem problemFor(const std::shared_ptr<const World>& world,
   problem.time_limit_s = time_limit_s;
   problem.seed = seed;
   return problem;
+}
+
+/// An empty folder of this test's own: ctest -j runs the tests of one file side by side.
+inline std::filesystem::path freshTempDir(const std::string& prefix) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "_" + test->name() + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace limbic::testing_fixtures

@@ -30,9 +30,7 @@ std::vector<std::string> readLines(const std::string& file) {
 class BenchmarkLogOfSmallStudy : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "limbic_benchmark_log_test";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing_fixtures::freshTempDir("limbic_benchmark_log");
     CompareConfig config;
     config.world_files = {testing_fixtures::worldPath("empty_room")};
     config.planners = {"rrt", "rrtconnect"};
@@ -40,6 +38,7 @@ class BenchmarkLogOfSmallStudy : public ::testing::Test {
     config.time_limit_s = 2.0;
     files_ = writeCompareLogs(CompareStudy(config).run(), dir_.string());
   }
+  void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
   std::vector<std::string> files_;
 };

@@ -19,9 +19,7 @@ using nlohmann::json;
 class RegressOnWindow : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "limbic_regress_test";
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = testing_fixtures::freshTempDir("limbic_regress");
     write({{"world", testing_fixtures::worldPath("window")},
            {"runs", 3},
            {"seed", 1},
@@ -35,6 +33,7 @@ class RegressOnWindow : public ::testing::Test {
   RegressReport regress(bool update = false) const {
     return runRegression({dir_.string(), 1, update});
   }
+  void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;
 };
 
