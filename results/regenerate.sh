@@ -9,3 +9,10 @@ LIMBIC=${1:-build/apps/limbic}
 "$LIMBIC" fly --scenario all --controller bel,pid --out results/control
 "$LIMBIC" fly worlds/moving.yaml --controller bel,pid --out results/codesign
 results/compare/regenerate.sh "$LIMBIC"
+# The co-design loop in every world with a query it can fly (summaries only are kept in git).
+for world in worlds/*.yaml; do
+  name=$(basename "$world" .yaml)
+  [ "$name" = sealed ] && continue
+  "$LIMBIC" fly "$world" --controller bel,pid --no-plots --out "results/codesign_worlds/$name"
+done
+/usr/bin/python3 results/codesign_table.py results/codesign_worlds > results/codesign_worlds/README.md
