@@ -39,7 +39,10 @@ class ParamReader {
     read_.insert(name);
     std::istringstream in(it->second);
     T parsed{};
-    if (!(in >> parsed) || !(in >> std::ws).eof())
+    // Streams read "-1" into an unsigned as a huge number; a count is never negative.
+    const bool negative_count =
+        std::is_unsigned_v<T> && it->second.find('-') != std::string::npos;
+    if (negative_count || !(in >> parsed) || !(in >> std::ws).eof())
       throw std::invalid_argument(planner_ + ": parameter '" + name + "': cannot parse '" +
                                   it->second + "'");
     value = parsed;

@@ -153,6 +153,13 @@ TEST(BelPlanner, RejectsLearningRatesThatBreakTheorem8) {
   EXPECT_NO_THROW(BelPlanner::fromParams({{"k_v", "0.1"}}));
 }
 
+TEST(BelPlanner, RejectsMalformedParameters) {
+  EXPECT_THROW(BelPlanner::fromParams({{"max_iterations", "-1"}}), std::invalid_argument);
+  EXPECT_THROW(BelPlanner::fromParams({{"step", "fast"}}), std::invalid_argument);
+  EXPECT_THROW(BelPlanner::fromParams({{"no_such_gain", "1"}}), std::invalid_argument);
+  EXPECT_THROW(BelPlanner::fromParams({{"step", "-0.5"}}), std::invalid_argument);
+}
+
 TEST(BelPlanner, ParamsRoundTrip) {
   const auto planner = BelPlanner::fromParams({{"step", "0.7"}, {"k_es6", "0.9"}});
   const auto again = BelPlanner::fromParams(planner->params());
