@@ -83,7 +83,10 @@ class NavigationGrid {
   std::size_t index(const Cell& c) const;
   Cell cellAt(std::size_t index) const;
   bool inside(const Cell& c) const;
-  std::size_t cellCount() const { return static_cast<std::size_t>(dims_.prod()); }
+  std::size_t cellCount() const {  // in size_t: a fine grid of a large world overflows int
+    return static_cast<std::size_t>(dims_.x()) * static_cast<std::size_t>(dims_.y()) *
+           static_cast<std::size_t>(dims_.z());
+  }
 
   const CollisionChecker& checker_;
   NavigationGridOptions options_;

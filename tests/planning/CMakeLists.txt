@@ -23,3 +23,6 @@ limbic_expect_exit(compare_unwritable_out 2 compare ${_window} --planners rrt --
 limbic_expect_exit(plan_unknown_param 2 plan ${_window} --planner rrt --param no_such=1 --out plan_bad)
 limbic_expect_exit(plan_sealed_no_path 3 plan ${PROJECT_SOURCE_DIR}/worlds/sealed.yaml
                    --planner rrtconnect --time-limit 0.2 --out plan_sealed)
+limbic_add_test(test_navigation_grid SOURCES test_navigation_grid.cpp LIBS limbic::planning)
+limbic_add_test(test_path_shortcut SOURCES test_path_shortcut.cpp LIBS limbic::planning)
+limbic_add_test(test_route_follower SOURCES test_route_follower.cpp LIBS limbic::planning)

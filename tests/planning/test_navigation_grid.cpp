@@ -1,0 +1,83 @@
+// The navigation route behind Υ(EI): a valid path through traps, a proof of no path for a
+// sealed goal, optimism outside the sensed region, and coverage up to the world's bounds.
+#include "planning/navigation_grid.h"
+
+#include <gtest/gtest.h>
+
+#include "planning/path_metrics.h"
+#include "planning_fixtures.h"
+
+namespace limbic {
+namespace {
+
+using testing_fixtures::loadWorld;
+
+CollisionChecker checkerFor(const std::shared_ptr<const World>& world) {
+  return CollisionChecker(world, RobotBody::sphere(world->defaultRobotRadius()));
+}
+
+TEST(NavigationGrid, RouteThroughTheBugTrapIsAValidPath) {
+  const auto world = loadWorld("bugtrap");
+  const CollisionChecker checker = checkerFor(world);
+  const Query& query = world->queries().front();
+  const GridRoute route = routeCoarseToFine(checker, {}, query.start, query.goal);
+  ASSERT_EQ(route.status, RouteStatus::kFound);
+  EXPECT_EQ(route.points.back(), query.goal);
+  EXPECT_LT((route.points.front() - query.start).norm(), 3.0 * checker.body().boundingRadius());
+  // The route's moves are certified or checked: the whole start-route-goal polyline is free.
+  Path path{query.start};
+  path.insert(path.end(), route.points.begin(), route.points.end());
+  EXPECT_FALSE(checker.validatePath(path));
+  EXPECT_GT(pathLength(path), (query.goal - query.start).norm());  // it goes around the U
+}
+
+TEST(NavigationGrid, SealedGoalHasNoRouteOnTheFinestGrid) {
+  const auto world = loadWorld("sealed");
+  const CollisionChecker checker = checkerFor(world);
+  const Query& query = world->queries().front();
+  EXPECT_EQ(routeCoarseToFine(checker, {}, query.start, query.goal).status, RouteStatus::kNoRoute);
+}
+
+TEST(NavigationGrid, UnsensedSpaceIsAssumedFree) {
+  // Nothing sensed yet around the wall: the optimistic route runs straight through it, which a
+  // route over the sensed wall does not.
+  const auto world = loadWorld("window");
+  const CollisionChecker checker = checkerFor(world);
+  const Query& query = world->queries().front();
+  SensedRegion nothing_near_the_wall(1.0, 0.5);
+  nothing_near_the_wall.observe(query.start);
+  const GridRoute optimistic =
+      routeCoarseToFine(checker, {}, query.start, query.goal, {}, &nothing_near_the_wall);
+  const GridRoute informed = routeCoarseToFine(checker, {}, query.start, query.goal);
+  ASSERT_EQ(optimistic.status, RouteStatus::kFound);
+  ASSERT_EQ(informed.status, RouteStatus::kFound);
+  EXPECT_TRUE(checker.validatePath(optimistic.points).has_value());
+  EXPECT_FALSE(checker.validatePath(informed.points).has_value());
+}
+
+TEST(NavigationGrid, CoversTheStripAtTheUpperBounds) {
+  // Cells stop short of the upper bounds; a goal in that strip still has a route.
+  const auto world = loadWorld("empty_room");
+  const CollisionChecker checker = checkerFor(world);
+  const Bounds& b = world->bounds();
+  const Eigen::Vector3d goal(b.max.x() - 0.01, b.max.y() - 0.01, 1.2);
+  ASSERT_TRUE(checker.pointFree(goal));
+  NavigationGridOptions options;
+  options.cell_size_m = 0.7;  // 12 m / 0.7 m leaves a 0.1 m strip
+  const GridRoute route = routeCoarseToFine(checker, options, Eigen::Vector3d(1, 1, 1.2), goal);
+  ASSERT_EQ(route.status, RouteStatus::kFound);
+  EXPECT_EQ(route.points.back(), goal);
+}
+
+TEST(NavigationGrid, ACellBudgetIsATimeoutNotAProof) {
+  const auto world = loadWorld("forest");
+  const CollisionChecker checker = checkerFor(world);
+  NavigationGridOptions options;
+  options.cell_size_m = 0.01;  // 4e9 cells: refused, not allocated
+  const Query& query = world->queries().front();
+  EXPECT_EQ(NavigationGrid(checker, options).route(query.start, query.goal).status,
+            RouteStatus::kBudgetExhausted);
+}
+
+}  // namespace
+}  // namespace limbic
