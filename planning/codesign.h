@@ -74,7 +74,8 @@ struct CoDesignResult {
 };
 
 /// The planner half of the loop, usable on its own (and benchmarked): one call per control
-/// period. Allocation-free except when the navigation route is refreshed.
+/// period. Allocation-free except when the navigation route is refreshed (once a second) or
+/// the sensed region grows by a ball (every half sensing range travelled).
 class OnlineBelPlanner {
  public:
   OnlineBelPlanner(std::shared_ptr<const World> world, double robot_radius_m,

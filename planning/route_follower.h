@@ -3,6 +3,7 @@
 /// Following a polyline route with a look-ahead point (the Υ(EI) direction of the BEL planner).
 
 #include <algorithm>
+#include <vector>
 
 #include "planning/planner.h"
 
@@ -12,7 +13,10 @@ namespace limbic {
 /// itself (out of a bug trap) is followed in order rather than short-circuited.
 class RouteFollower {
  public:
-  explicit RouteFollower(Path route) : route_(std::move(route)) {}
+  explicit RouteFollower(Path route) : route_(std::move(route)), length_to_end_m_(route_.size(), 0.0) {
+    for (std::size_t i = route_.size(); i-- > 1;)
+      length_to_end_m_[i - 1] = length_to_end_m_[i] + (route_[i] - route_[i - 1]).norm();
+  }
 
   /// Advances the progress index to the route vertex nearest p within a short window ahead and
   /// returns the point `lookahead_m` further along the route.
@@ -37,17 +41,13 @@ class RouteFollower {
   }
   const Eigen::Vector3d& current() const { return route_[progress_]; }
   /// Route length from the current vertex to the goal.
-  double remainingLength() const {
-    double length = 0.0;
-    for (std::size_t i = progress_; i + 1 < route_.size(); ++i)
-      length += (route_[i + 1] - route_[i]).norm();
-    return length;
-  }
+  double remainingLength() const { return length_to_end_m_[progress_]; }
   void advancePastCurrent() { progress_ = std::min(progress_ + 1, route_.size() - 1); }
 
  private:
   static constexpr std::size_t kWindow = 12;
   Path route_;
+  std::vector<double> length_to_end_m_;  ///< from each vertex to the last, along the route
   std::size_t progress_ = 0;
 };
 
