@@ -102,7 +102,9 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
     printSummaryLine(result);
     all_succeeded = all_succeeded && result.success;
   }
-  std::ofstream(request.out_dir + "/summary.json") << summaries.dump(2) << "\n";
+  const std::string summary_file = request.out_dir + "/summary.json";
+  std::ofstream summary(summary_file);
+  if (!(summary << summaries.dump(2) << "\n")) throw std::invalid_argument("cannot write " + summary_file);
   if (request.plots) {
     writeObstacleSlicesCsv(request.out_dir + "/obstacles.csv", {{world, query.name, query.start}});
     runPlotScript("plot_codesign.py", plot_args);

@@ -154,8 +154,11 @@ const Eigen::Vector3d& OnlineBelPlanner::step(double time_s, double dt_s,
   if (time_s - last_replan_s_ >= options_.replan_period_s) refreshRoute(time_s);
 
   const ClearanceResult nearest = checker_.clearance(waypoint_, sensingScope(time_s, true));
+  // Without moving obstacles the static query would repeat the first one.
   const ClearanceResult nearest_static =
-      checker_.clearance(waypoint_, sensingScope(time_s, false));
+      checker_.world().movingObstacles().empty()
+          ? nearest
+          : checker_.clearance(waypoint_, sensingScope(time_s, false));
   // Stress (negative emotion from lack of progress) weakens the goal's attraction, whose local
   // minimum the waypoint is probably in, so the environment information leads; repulsion
   // stays. Shrinking rather than amplifying keeps the inputs within Theorem 8's bound.
