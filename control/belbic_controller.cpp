@@ -17,11 +17,13 @@ double weighted(const Eigen::Vector3d& gains, const ErrorTerms& e) {
 
 BelbicGains BelbicGains::fromYaml(const YAML::Node& root, const std::string& where) {
   namespace yf = yaml_fields;
+  requireCascadeSections(root, where);
   BelbicGains g;
   g.position_xy = PositionLoopGains::fromYaml(yf::section(root, "position_xy", where), where + ": position_xy");
   for (int i = 0; i < 4; ++i) {
     const std::string axis_where = where + ": " + kInnerAxisNames[i];
     const YAML::Node node = yf::section(root, kInnerAxisNames[i], where);
+    yf::requireKnownKeys(node, {"k1", "k2", "k3", "k4", "k5", "k6", "kv", "kw", "integral_limit"}, axis_where);
     BelbicAxisGains& axis = g.axes[i];
     for (int k = 0; k < 3; ++k) {
       axis.si_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 1), axis_where);

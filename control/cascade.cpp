@@ -1,7 +1,10 @@
 #include "control/cascade.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include "control/yaml_fields.h"
 
@@ -17,13 +20,21 @@ constexpr double kMinTiltCosine = 0.5;
 double wrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * kPi); }
 }  // namespace
 
+void requireCascadeSections(const YAML::Node& root, const std::string& where) {
+  std::vector<std::string> keys = {"controller", "position_xy"};
+  keys.insert(keys.end(), std::begin(kInnerAxisNames), std::end(kInnerAxisNames));
+  yaml_fields::requireKnownKeys(root, keys, where);
+}
+
 ErrorTerms AxisError::update(double error, double error_rate, double dt_s) {
+  assert(dt_s > 0.0);
   integral_ = std::clamp(integral_ + error * dt_s, -integral_limit_, integral_limit_);
   return {error, integral_, error_rate};
 }
 
 PositionLoopGains PositionLoopGains::fromYaml(const YAML::Node& node, const std::string& where) {
   namespace yf = yaml_fields;
+  yf::requireKnownKeys(node, {"kp", "ki", "kd", "integral_limit_ms", "max_tilt_deg"}, where);
   PositionLoopGains g;
   g.kp = yf::nonNegative(node, "kp", where);
   g.ki = yf::nonNegative(node, "ki", where);
@@ -89,6 +100,8 @@ void CascadeErrors::reset() {
 
 InnerLoopErrors CascadeErrors::update(const ReferenceSample& reference, const QuadrotorState& measured,
                                       double dt_s) {
+  // The simulator hands controllers only finite states (it stops a diverging flight first).
+  assert(measured.x.allFinite());
   const Eigen::Vector2d roll_pitch = position_loop_.desiredRollPitch(reference, measured, dt_s);
   const auto euler = measured.euler();
   const auto rates = measured.bodyRates();

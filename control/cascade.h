@@ -19,6 +19,11 @@ namespace limbic {
 /// Gains-file section names of the inner loops, in U1..U4 order.
 inline constexpr const char* kInnerAxisNames[4] = {"altitude", "roll", "pitch", "yaw"};
 
+/// Throws std::invalid_argument "<where>: unknown field ..." for a top-level key of a gains file
+/// other than `controller`, `position_xy` and the inner-loop sections, which every cascade
+/// controller has.
+void requireCascadeSections(const YAML::Node& root, const std::string& where);
+
 /// e, ∫e and ė of one controlled axis at one control step.
 struct ErrorTerms {
   double error = 0.0;

@@ -42,13 +42,16 @@ std::vector<std::string> controllerNames() {
   return names;
 }
 
+void requireRegisteredController(const std::string& name, const std::string& where) {
+  if (registry().count(name) == 0) {
+    throw std::invalid_argument(where + ": unknown controller '" + name + "' (known: " + joinedNames() + ")");
+  }
+}
+
 std::unique_ptr<Controller> makeController(const std::string& name, const YAML::Node& gains,
                                            const QuadrotorParams& nominal, const std::string& where) {
-  const auto it = registry().find(name);
-  if (it == registry().end()) {
-    throw std::invalid_argument("unknown controller '" + name + "' (known: " + joinedNames() + ")");
-  }
-  return it->second(gains, where, nominal);
+  requireRegisteredController(name, where);
+  return registry().at(name)(gains, where, nominal);
 }
 
 ControllerGains loadControllerGains(const std::string& path) {
@@ -58,17 +61,12 @@ ControllerGains loadControllerGains(const std::string& path) {
   const YAML::Node name = result.gains["controller"];
   if (!name || !name.IsScalar()) throw std::invalid_argument(path + ": missing field 'controller'");
   result.controller = name.as<std::string>();
-  if (registry().count(result.controller) == 0) {
-    throw std::invalid_argument(path + ": field 'controller': unknown controller '" + result.controller +
-                                "' (known: " + joinedNames() + ")");
-  }
+  requireRegisteredController(result.controller, path + ": field 'controller'");
   return result;
 }
 
 ControllerGains defaultControllerGains(const std::string& name) {
-  if (registry().count(name) == 0) {
-    throw std::invalid_argument("unknown controller '" + name + "' (known: " + joinedNames() + ")");
-  }
+  requireRegisteredController(name, "controller");
   return loadControllerGains(yaml_fields::defaultConfigPath(name + "_gains.yaml"));
 }
 

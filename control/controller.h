@@ -45,6 +45,9 @@ using ControllerFactory = std::function<std::unique_ptr<Controller>(
 
 /// Names in the registry, sorted.
 std::vector<std::string> controllerNames();
+/// Throws std::invalid_argument "<where>: unknown controller 'name' (known: ...)" for a name
+/// that is not in the registry.
+void requireRegisteredController(const std::string& name, const std::string& where);
 
 /// Throws std::invalid_argument for an unknown name or bad gains.
 std::unique_ptr<Controller> makeController(const std::string& name, const YAML::Node& gains,

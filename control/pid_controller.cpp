@@ -13,11 +13,13 @@ Eigen::Vector4d integralLimits(const PidGains& g) {
 
 PidGains PidGains::fromYaml(const YAML::Node& root, const std::string& where) {
   namespace yf = yaml_fields;
+  requireCascadeSections(root, where);
   PidGains g;
   g.position_xy = PositionLoopGains::fromYaml(yf::section(root, "position_xy", where), where + ": position_xy");
   for (int i = 0; i < 4; ++i) {
     const std::string axis_where = where + ": " + kInnerAxisNames[i];
     const YAML::Node node = yf::section(root, kInnerAxisNames[i], where);
+    yf::requireKnownKeys(node, {"kp", "ki", "kd", "integral_limit"}, axis_where);
     g.axes[i] = {yf::nonNegative(node, "kp", axis_where), yf::nonNegative(node, "ki", axis_where),
                  yf::nonNegative(node, "kd", axis_where), yf::nonNegative(node, "integral_limit", axis_where)};
   }

@@ -1,6 +1,7 @@
 #include "control/quadrotor_model.h"
 
 #include <Eigen/LU>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,42 +32,63 @@ QuadrotorParams QuadrotorParams::scaled(const ParameterScaling& scaling) const {
   return p;
 }
 
+namespace {
+
+// Every parameter is an SI magnitude in this range (speed_min_radps may also be 0): wider than
+// any multirotor, yet narrow enough that the model's products and reciprocals (b·Ω², the mixer
+// inverse, the eq. 6.3 coefficients) stay finite, so a file cannot make the arithmetic overflow.
+constexpr double kMinMagnitude = 1e-12;
+constexpr double kMaxMagnitude = 1e6;
+
+double magnitude(const YAML::Node& node, const std::string& key, const std::string& where) {
+  return yaml_fields::inRange(node, key, where, kMinMagnitude, kMaxMagnitude);
+}
+
+}  // namespace
+
 QuadrotorParams loadQuadrotorParams(const std::string& path) {
   namespace yf = yaml_fields;
   const YAML::Node root = yf::loadFile(path);
+  yf::requireKnownKeys(root, {"body", "rotors", "motors"}, path);
   const std::string body_where = path + ": body";
   const YAML::Node body = yf::section(root, "body", path);
+  yf::requireKnownKeys(body, {"mass_kg", "arm_length_m", "ixx_kgm2", "iyy_kgm2", "izz_kgm2", "gravity_mps2"},
+                       body_where);
   QuadrotorParams p;
-  p.mass_kg = yf::positive(body, "mass_kg", body_where);
-  p.arm_length_m = yf::positive(body, "arm_length_m", body_where);
-  p.inertia_kgm2 = {yf::positive(body, "ixx_kgm2", body_where),
-                    yf::positive(body, "iyy_kgm2", body_where),
-                    yf::positive(body, "izz_kgm2", body_where)};
-  p.gravity_mps2 = yf::positive(body, "gravity_mps2", body_where);
+  p.mass_kg = magnitude(body, "mass_kg", body_where);
+  p.arm_length_m = magnitude(body, "arm_length_m", body_where);
+  p.inertia_kgm2 = {magnitude(body, "ixx_kgm2", body_where), magnitude(body, "iyy_kgm2", body_where),
+                    magnitude(body, "izz_kgm2", body_where)};
+  p.gravity_mps2 = magnitude(body, "gravity_mps2", body_where);
 
   const std::string rotor_where = path + ": rotors";
   const YAML::Node rotors = yf::section(root, "rotors", path);
-  p.thrust_factor = yf::positive(rotors, "thrust_factor_ns2", rotor_where);
-  p.drag_factor = yf::positive(rotors, "drag_factor_nms2", rotor_where);
-  p.rotor_inertia_kgm2 = yf::positive(rotors, "rotor_inertia_kgm2", rotor_where);
-  p.rotor_speed_min_radps = yf::nonNegative(rotors, "speed_min_radps", rotor_where);
-  p.rotor_speed_max_radps = yf::positive(rotors, "speed_max_radps", rotor_where);
-  p.rotor_time_constant_s = yf::positive(rotors, "first_order_time_constant_s", rotor_where);
+  yf::requireKnownKeys(rotors,
+                       {"thrust_factor_ns2", "drag_factor_nms2", "rotor_inertia_kgm2", "speed_min_radps",
+                        "speed_max_radps", "first_order_time_constant_s"},
+                       rotor_where);
+  p.thrust_factor = magnitude(rotors, "thrust_factor_ns2", rotor_where);
+  p.drag_factor = magnitude(rotors, "drag_factor_nms2", rotor_where);
+  p.rotor_inertia_kgm2 = magnitude(rotors, "rotor_inertia_kgm2", rotor_where);
+  p.rotor_speed_min_radps = yf::inRange(rotors, "speed_min_radps", rotor_where, 0.0, kMaxMagnitude);
+  p.rotor_speed_max_radps = magnitude(rotors, "speed_max_radps", rotor_where);
+  p.rotor_time_constant_s = magnitude(rotors, "first_order_time_constant_s", rotor_where);
   if (p.rotor_speed_max_radps <= p.rotor_speed_min_radps) {
     throw std::invalid_argument(rotor_where + ": field 'speed_max_radps' must exceed 'speed_min_radps'");
   }
 
   const std::string motor_where = path + ": motors";
   const YAML::Node motors = yf::section(root, "motors", path);
-  p.motor_back_emf_vs = yf::positive(motors, "back_emf_constant_vs", motor_where);
-  p.motor_torque_nm_per_a = yf::positive(motors, "torque_constant_nm_per_a", motor_where);
-  p.motor_resistance_ohm = yf::positive(motors, "resistance_ohm", motor_where);
-  p.gear_ratio = yf::positive(motors, "gear_ratio", motor_where);
-  p.gear_efficiency = yf::positive(motors, "gear_efficiency", motor_where);
-  p.motor_voltage_max_v = yf::positive(motors, "voltage_max_v", motor_where);
-  if (p.gear_efficiency > 1.0) {
-    throw std::invalid_argument(motor_where + ": field 'gear_efficiency' must be <= 1");
-  }
+  yf::requireKnownKeys(motors,
+                       {"back_emf_constant_vs", "torque_constant_nm_per_a", "resistance_ohm", "gear_ratio",
+                        "gear_efficiency", "voltage_max_v"},
+                       motor_where);
+  p.motor_back_emf_vs = magnitude(motors, "back_emf_constant_vs", motor_where);
+  p.motor_torque_nm_per_a = magnitude(motors, "torque_constant_nm_per_a", motor_where);
+  p.motor_resistance_ohm = magnitude(motors, "resistance_ohm", motor_where);
+  p.gear_ratio = magnitude(motors, "gear_ratio", motor_where);
+  p.gear_efficiency = yf::inRange(motors, "gear_efficiency", motor_where, kMinMagnitude, 1.0);
+  p.motor_voltage_max_v = magnitude(motors, "voltage_max_v", motor_where);
   if (QuadrotorModel(p, RotorModel::kFirstOrder).hoverRotorSpeed() >= p.rotor_speed_max_radps) {
     throw std::invalid_argument(rotor_where + ": field 'speed_max_radps' is too low to hover");
   }
@@ -85,6 +107,8 @@ Mixer::Mixer(const QuadrotorParams& p)
               -bl, -bl, bl, bl,
               -d, d, -d, d;
   inverse_ = forward_.inverse();
+  // The loader's ranges keep b, l and d positive and moderate, so eq. 6.2 is invertible.
+  assert(inverse_.allFinite());
 }
 
 ControlInput Mixer::forward(const Eigen::Vector4d& rotor_speeds_radps) const {
@@ -156,6 +180,10 @@ QuadrotorState::Vector QuadrotorModel::derivative(const QuadrotorState::Vector& 
 
 void QuadrotorModel::step(QuadrotorState& state, const Eigen::Vector4d& rotor_command,
                           const Wrench& disturbance, double dt_s) const {
+  // The simulator stops a diverging flight before its state or command turns non-finite.
+  assert(state.x.allFinite() && rotor_command.allFinite());
+  assert(disturbance.force_n.allFinite() && disturbance.torque_nm.allFinite());
+  assert(dt_s > 0.0 && std::isfinite(dt_s));
   const QuadrotorState::Vector& x = state.x;
   const QuadrotorState::Vector k1 = derivative(x, rotor_command, disturbance);
   const QuadrotorState::Vector k2 = derivative(x + (0.5 * dt_s) * k1, rotor_command, disturbance);

@@ -1,6 +1,7 @@
 #include "control/reference.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,14 +21,21 @@ WaypointReference::WaypointReference(std::vector<Eigen::Vector3d> waypoints_m, d
       acceleration_mps2_(acceleration_mps2),
       yaw_rad_(yaw_rad) {
   if (waypoints_m_.size() < 2) throw std::invalid_argument("waypoint reference: needs at least 2 waypoints");
-  if (!(speed_mps_ > 0.0) || !(acceleration_mps2_ > 0.0)) {
-    throw std::invalid_argument("waypoint reference: speed and acceleration must be > 0");
+  if (!(speed_mps_ > 0.0) || !(acceleration_mps2_ > 0.0) || !std::isfinite(speed_mps_) ||
+      !std::isfinite(acceleration_mps2_)) {
+    throw std::invalid_argument("waypoint reference: speed and acceleration must be finite and > 0");
+  }
+  if (!std::isfinite(start_time_s) || !std::isfinite(yaw_rad_) ||
+      std::any_of(waypoints_m_.begin(), waypoints_m_.end(), [](const Eigen::Vector3d& w) { return !w.allFinite(); })) {
+    throw std::invalid_argument("waypoint reference: waypoints, start time and yaw must be finite");
   }
   leg_start_times_s_.push_back(start_time_s);
   for (std::size_t i = 0; i + 1 < waypoints_m_.size(); ++i) {
     legs_.push_back(makeLeg(waypoints_m_[i], waypoints_m_[i + 1]));
     leg_start_times_s_.push_back(leg_start_times_s_.back() + legs_.back().duration_s);
   }
+  // sample() finds the leg by binary search over these times.
+  assert(std::is_sorted(leg_start_times_s_.begin(), leg_start_times_s_.end()));
 }
 
 WaypointReference::Leg WaypointReference::makeLeg(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {

@@ -43,7 +43,8 @@ class SetPointReference final : public Reference {
 /// The first waypoint is held until `start_time_s`, the last one from `endTime_s()` on.
 class WaypointReference final : public Reference {
  public:
-  /// Throws std::invalid_argument for fewer than 2 waypoints or a non-positive speed/acceleration.
+  /// Throws std::invalid_argument for fewer than 2 waypoints, a non-positive speed/acceleration
+  /// or anything non-finite.
   WaypointReference(std::vector<Eigen::Vector3d> waypoints_m, double speed_mps, double acceleration_mps2,
                     double start_time_s = 0.0, double yaw_rad = 0.0);
   ReferenceSample sample(double time_s) const override;

@@ -1,5 +1,6 @@
 #include "control/scenario.h"
 
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -69,9 +70,10 @@ class MetricsAccumulator {
   MetricsAccumulator(double reference_end_s, double settling_band_m)
       : reference_end_s_(reference_end_s), settling_band_m_(settling_band_m) {}
 
-  /// Adds one sample; returns false once the flight has diverged.
+  /// Adds one sample (finite: the simulator stops a diverging flight before it); returns false
+  /// once the flight has left the stability envelope.
   bool add(const FlightSample& sample, double dt_s) {
-    if (!sample.state.x.allFinite() || !sample.desired_input.allFinite()) return false;
+    assert(sample.state.x.allFinite() && sample.desired_input.allFinite());
     const double error_m = (sample.reference.position_m - sample.state.position()).norm();
     const double attitude_deg = attitudeDeviationDeg(sample);
     squared_error_sum_ += error_m * error_m;
@@ -90,7 +92,8 @@ class MetricsAccumulator {
   FlightMetrics finish(bool stable, double flight_time_s) {
     m_.stable = stable;
     m_.flight_time_s = flight_time_s;
-    m_.rmse_position_m = samples_ > 0 ? std::sqrt(squared_error_sum_ / samples_) : 0.0;
+    m_.rmse_position_m = samples_ > 0 ? std::sqrt(squared_error_sum_ / samples_)
+                                      : std::numeric_limits<double>::quiet_NaN();
     m_.settling_time_s = settled_ ? std::max(0.0, last_outside_band_s_ - reference_end_s_)
                                   : std::numeric_limits<double>::quiet_NaN();
     return m_;
@@ -142,13 +145,15 @@ FlightResult runScenario(const Scenario& scenario, const Controller& controller,
     sample.time_s = static_cast<double>(k) * dt_s;
     sample.reference = scenario.reference->sample(sample.time_s);
     sample.state = sim.state();
-    sim.step(sample.reference);
+    if (!sim.step(sample.reference)) break;
     sample.desired_input = sim.desiredInput();
     sample.rotor_speed_command = sim.rotorSpeedCommand();
     stable = metrics.add(sample, dt_s);
     if (options.record_log) result.log.push_back(sample);
   }
-  result.metrics = metrics.finish(stable, sim.time_s());
+  result.metrics = metrics.finish(stable && !sim.diverged(), sim.time_s());
+  result.metrics.diverged = sim.diverged();
+  result.metrics.diverged_at_s = sim.divergedAt_s();
   result.metrics.energy_j = options.simulation.rotor_model == RotorModel::kDcMotor
                                 ? sim.energy_j()
                                 : std::numeric_limits<double>::quiet_NaN();

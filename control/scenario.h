@@ -20,6 +20,8 @@
 ///                thrust/weight falls by 18 % and the hover feed-forward is 22 % short.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,8 +47,14 @@ std::vector<std::string> scenarioNames();
 /// std::invalid_argument for an unknown name.
 std::vector<Scenario> makeScenarios(const std::string& name);
 
+/// Metrics of the flown part of a flight. A flight ends early when it leaves the stability
+/// envelope or diverges (a non-finite state, input or rotor command); the metrics then cover
+/// only the first flight_time_s seconds. NaN marks a metric that does not exist (settling
+/// never reached, energy with first-order rotors, RMSE of a flight with no finite step).
 struct FlightMetrics {
-  bool stable = false;  ///< no NaN, attitude within 60°, position error within 50 m, to the end
+  bool stable = false;  ///< finite, attitude within 60°, position error within 50 m, to the end
+  bool diverged = false;  ///< stopped at a non-finite state, input or rotor command
+  double diverged_at_s = std::numeric_limits<double>::quiet_NaN();  ///< end of the diverged period
   double rmse_position_m = 0.0;
   double max_position_error_m = 0.0;
   double max_attitude_deg = 0.0;  ///< max |φ|, |θ| and |ψ − ψ_ref|
@@ -57,7 +65,7 @@ struct FlightMetrics {
   double control_effort = 0.0;  ///< ∫ Σ U_i² dt of the desired inputs
   double energy_j = 0.0;        ///< electrical energy (DC-motor model); NaN with first-order rotors
   std::uint64_t sim_steps = 0;  ///< RK4 physics steps flown
-  double flight_time_s = 0.0;   ///< simulated time flown (less than the duration if unstable)
+  double flight_time_s = 0.0;   ///< simulated time flown, which the metrics cover
 };
 
 /// One control step of the log.

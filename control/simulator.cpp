@@ -1,6 +1,8 @@
 #include "control/simulator.h"
 
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace limbic {
@@ -25,6 +27,21 @@ Wrench Disturbances::at(double time_s) const {
   return total;
 }
 
+void validateRates(const SimulationConfig& config, const std::string& physics_name, const std::string& control_name) {
+  const auto requireWithin = [](double rate_hz, double max_hz, const std::string& name) {
+    if (rate_hz >= kMinRateHz && rate_hz <= max_hz) return;
+    std::ostringstream message;
+    message << name << ": must be in [" << kMinRateHz << ", " << max_hz << "] Hz";
+    throw std::invalid_argument(message.str());
+  };
+  requireWithin(config.control_rate_hz, kMaxControlRateHz, control_name);
+  requireWithin(config.physics_rate_hz, kMaxPhysicsRateHz, physics_name);
+  const double ratio = config.physics_rate_hz / config.control_rate_hz;
+  if (ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
+    throw std::invalid_argument(physics_name + ": must be an integer multiple of the " + control_name);
+  }
+}
+
 QuadrotorState hoverState(const QuadrotorModel& plant, const Eigen::Vector3d& position_m) {
   QuadrotorState s;
   s.position() = position_m;
@@ -41,14 +58,8 @@ ClosedLoopSimulator::ClosedLoopSimulator(const QuadrotorParams& nominal, const Q
       config_(config),
       disturbances_(std::move(disturbances)) {
   if (!controller_) throw std::invalid_argument("simulator: no controller");
-  if (!(config.physics_rate_hz > 0.0) || !(config.control_rate_hz > 0.0)) {
-    throw std::invalid_argument("simulator: physics and control rates must be > 0");
-  }
-  const double ratio = config.physics_rate_hz / config.control_rate_hz;
-  physics_steps_per_control_ = static_cast<int>(std::lround(ratio));
-  if (physics_steps_per_control_ < 1 || std::abs(ratio - physics_steps_per_control_) > 1e-9) {
-    throw std::invalid_argument("simulator: physics rate must be an integer multiple of the control rate");
-  }
+  validateRates(config);
+  physics_steps_per_control_ = static_cast<int>(std::lround(config.physics_rate_hz / config.control_rate_hz));
   control_period_s_ = 1.0 / config.control_rate_hz;
   physics_dt_s_ = control_period_s_ / physics_steps_per_control_;
   reset(hoverState(plant_, Eigen::Vector3d::Zero()));
@@ -62,6 +73,7 @@ void ClosedLoopSimulator::reset(const QuadrotorState& initial) {
   rotor_speed_command_ = initial.rotorSpeeds();
   energy_j_ = 0.0;
   physics_steps_ = 0;
+  diverged_at_s_ = std::numeric_limits<double>::quiet_NaN();
   noise_rng_.seed(config_.seed);
 }
 
@@ -77,17 +89,40 @@ QuadrotorState ClosedLoopSimulator::measure() {
   return measured;
 }
 
-void ClosedLoopSimulator::step(const ReferenceSample& reference) {
-  desired_input_ = controller_->compute(reference, measure(), control_period_s_);
-  rotor_speed_command_ = nominal_mixer_.inverse(desired_input_);
-  const Eigen::Vector4d rotor_command = plant_.rotorCommandFor(rotor_speed_command_);
+bool ClosedLoopSimulator::integrate(const Eigen::Vector4d& rotor_command, QuadrotorState& state, double& time_s,
+                                    double& energy_j) const {
   const bool dc_motor = plant_.rotorModel() == RotorModel::kDcMotor;
   for (int k = 0; k < physics_steps_per_control_; ++k) {
-    if (dc_motor) energy_j_ += plant_.motorPower(state_, rotor_command) * physics_dt_s_;
-    plant_.step(state_, rotor_command, disturbances_.at(time_s_), physics_dt_s_);
-    time_s_ += physics_dt_s_;
+    if (dc_motor) energy_j += plant_.motorPower(state, rotor_command) * physics_dt_s_;
+    plant_.step(state, rotor_command, disturbances_.at(time_s), physics_dt_s_);
+    time_s += physics_dt_s_;
+    // The model's step requires a finite state, so a diverging one stops here.
+    if (!state.x.allFinite()) return false;
   }
+  return std::isfinite(energy_j);
+}
+
+bool ClosedLoopSimulator::step(const ReferenceSample& reference) {
+  if (diverged()) return false;
+  const ControlInput desired_input = controller_->compute(reference, measure(), control_period_s_);
+  const Eigen::Vector4d rotor_speed_command = nominal_mixer_.inverse(desired_input);
+  const Eigen::Vector4d rotor_command = plant_.rotorCommandFor(rotor_speed_command);
+  QuadrotorState state = state_;
+  double time_s = time_s_;
+  double energy_j = energy_j_;
+  const bool finite = desired_input.allFinite() && rotor_speed_command.allFinite() &&
+                      rotor_command.allFinite() && integrate(rotor_command, state, time_s, energy_j);
+  if (!finite) {
+    diverged_at_s_ = time_s_ + control_period_s_;
+    return false;
+  }
+  desired_input_ = desired_input;
+  rotor_speed_command_ = rotor_speed_command;
+  state_ = state;
+  time_s_ = time_s;
+  energy_j_ = energy_j;
   physics_steps_ += static_cast<std::uint64_t>(physics_steps_per_control_);
+  return true;
 }
 
 }  // namespace limbic

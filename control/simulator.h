@@ -7,10 +7,17 @@
 /// U1..U4; the inverse mixer of the *nominal* model turns U into rotor speeds clamped to the
 /// rotor range; the rotor model (ESC feed-forward voltage for the DC motor) then acts for
 /// physics_rate/control_rate RK4 steps of the *plant*, which may differ from the nominal model.
+///
+/// A diverging flight (absurd gains, a meaningless plant) stops at the first control period that
+/// produces a non-finite desired input, rotor command or state: that period is not applied, so
+/// the simulator never exposes a NaN or an infinity.
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "control/controller.h"
@@ -57,21 +64,36 @@ struct SimulationConfig {
   std::uint64_t seed = 1;  ///< sensor-noise generator
 };
 
+/// Accepted rates: the control rate in [1, 10 000] Hz, the physics rate an integer multiple of
+/// it up to 100 000 Hz. Faster makes no flight more accurate, only slower to simulate.
+inline constexpr double kMinRateHz = 1.0;
+inline constexpr double kMaxControlRateHz = 1e4;
+inline constexpr double kMaxPhysicsRateHz = 1e5;
+
+/// Throws std::invalid_argument when the rates of `config` are outside the accepted ranges or
+/// not an integer ratio; the message names the rates as `physics_name` and `control_name`.
+void validateRates(const SimulationConfig& config, const std::string& physics_name = "physics rate",
+                   const std::string& control_name = "control rate");
+
 /// Plant state hovering at `position_m`: zero velocity and attitude, rotors at hover speed.
 QuadrotorState hoverState(const QuadrotorModel& plant, const Eigen::Vector3d& position_m);
 
 class ClosedLoopSimulator {
  public:
-  /// Throws std::invalid_argument for rates that are not positive or not an integer ratio.
+  /// Throws std::invalid_argument for rates that validateRates rejects.
   ClosedLoopSimulator(const QuadrotorParams& nominal, const QuadrotorParams& plant,
                       std::unique_ptr<Controller> controller, const SimulationConfig& config,
                       Disturbances disturbances = {});
 
   /// Back to t = 0 at `initial`, with a fresh controller and noise generator.
   void reset(const QuadrotorState& initial);
-  /// Advances one control period tracking `reference`.
-  void step(const ReferenceSample& reference);
+  /// Advances one control period tracking `reference`. Returns false, leaving everything at the
+  /// end of the last finite period, when this period diverged (or an earlier one did).
+  bool step(const ReferenceSample& reference);
 
+  bool diverged() const { return !std::isnan(diverged_at_s_); }
+  /// End of the control period that diverged; NaN while the flight has not diverged.
+  double divergedAt_s() const { return diverged_at_s_; }
   double time_s() const { return time_s_; }
   double controlPeriod_s() const { return control_period_s_; }
   const QuadrotorState& state() const { return state_; }
@@ -87,6 +109,10 @@ class ClosedLoopSimulator {
 
  private:
   QuadrotorState measure();
+  /// Integrates one control period of `rotor_command` into `state`, `time_s` and `energy_j`;
+  /// false as soon as the state is no longer finite.
+  bool integrate(const Eigen::Vector4d& rotor_command, QuadrotorState& state, double& time_s,
+                 double& energy_j) const;
 
   Mixer nominal_mixer_;
   QuadrotorModel plant_;
@@ -103,6 +129,7 @@ class ClosedLoopSimulator {
   Eigen::Vector4d rotor_speed_command_ = Eigen::Vector4d::Zero();
   double energy_j_ = 0.0;
   std::uint64_t physics_steps_ = 0;
+  double diverged_at_s_ = std::numeric_limits<double>::quiet_NaN();
   std::mt19937_64 noise_rng_;
 };
 

@@ -1,17 +1,71 @@
 #include "control/yaml_fields.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace limbic::yaml_fields {
 
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : "|") + name;
+  return text;
+}
+
+std::string keyText(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) throw std::invalid_argument(where + ": a key that is not a plain name");
+  return key.Scalar();
+}
+
+/// Walks maps and sequences below `node`; `where` names the node's place in the file.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& where) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) rejectDuplicateKeys(node[i], where + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& entry : node) {
+    const std::string key = keyText(entry.first, where);
+    if (!seen.insert(key).second) throw std::invalid_argument(where + ": duplicate field '" + key + "'");
+    rejectDuplicateKeys(entry.second, where + ": " + key);
+  }
+}
+
+std::string formatted(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
 YAML::Node loadFile(const std::string& path) {
+  // A directory opens as a stream on Linux and fails only on reading, with a libstdc++ message.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw std::invalid_argument(path + ": is a directory, not a YAML file");
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::LoadFile(path);
-    if (!root.IsMap()) throw std::invalid_argument(path + ": expected a YAML map at the top level");
-    return root;
+    root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ": cannot read (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a YAML map at the top level");
+  rejectDuplicateKeys(root, path);
+  return root;
+}
+
+void requireKnownKeys(const YAML::Node& node, const std::vector<std::string>& known, const std::string& where) {
+  for (const auto& entry : node) {
+    const std::string key = keyText(entry.first, where);
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw std::invalid_argument(where + ": unknown field '" + key + "' (known: " + joined(known) + ")");
+    }
   }
 }
 
@@ -43,6 +97,15 @@ double positive(const YAML::Node& node, const std::string& key, const std::strin
 double nonNegative(const YAML::Node& node, const std::string& key, const std::string& where) {
   const double value = number(node, key, where);
   if (value < 0.0) throw std::invalid_argument(where + ": field '" + key + "' must be >= 0");
+  return value;
+}
+
+double inRange(const YAML::Node& node, const std::string& key, const std::string& where, double min, double max) {
+  const double value = number(node, key, where);
+  if (value < min || value > max) {
+    throw std::invalid_argument(where + ": field '" + key + "' must be in [" + formatted(min) + ", " +
+                                formatted(max) + "]");
+  }
   return value;
 }
 

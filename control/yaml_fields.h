@@ -6,11 +6,18 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace limbic::yaml_fields {
 
-/// Parses `path`; throws std::invalid_argument "<path>: cannot read (...)" on failure.
+/// Parses `path`; throws std::invalid_argument "<path>: ..." when it cannot be read (missing,
+/// a directory, not YAML), is not a map, or has a key twice in one map at any depth (yaml-cpp
+/// would keep both and `node[key]` would silently pick one).
 YAML::Node loadFile(const std::string& path);
+
+/// Throws "<where>: unknown field 'key' (known: a|b|...)" for a key of the map `node` that is
+/// not in `known`, so a typo (kdd for kd) is not silently ignored.
+void requireKnownKeys(const YAML::Node& node, const std::vector<std::string>& known, const std::string& where);
 
 /// The map `node[key]`; throws "<where>: missing section 'key'" if absent or not a map.
 YAML::Node section(const YAML::Node& node, const std::string& key, const std::string& where);
@@ -20,6 +27,8 @@ double number(const YAML::Node& node, const std::string& key, const std::string&
 /// As `number`, but also requires value > 0 (positive) or >= 0 (non-negative).
 double positive(const YAML::Node& node, const std::string& key, const std::string& where);
 double nonNegative(const YAML::Node& node, const std::string& key, const std::string& where);
+/// As `number`, but also requires min <= value <= max.
+double inRange(const YAML::Node& node, const std::string& key, const std::string& where, double min, double max);
 
 /// Absolute path of a shipped file in control/config/ (e.g. "os4_params.yaml").
 std::string defaultConfigPath(const std::string& file_name);

@@ -7,7 +7,8 @@
 # The seed uses "the parameters of [43]" without listing them; this is the usual published set.
 # Note d = 7.5e-7 N·m·s² (some copies print 7.5e-5, which would make yaw torque 100x too large).
 #
-# Schema: three sections, every field required.
+# Schema: three sections, every field required and no other; each value is an SI magnitude in
+# [1e-12, 1e6] (speed_min_radps may be 0, gear_efficiency is at most 1), so the model stays finite.
 body:
   mass_kg: 0.65
   arm_length_m: 0.23

@@ -8,7 +8,8 @@ foreach(concept
     takeoff
     square_tracking
     disturbance_rejection
-    parameter_uncertainty)
+    parameter_uncertainty
+    divergence)
   limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control)
 endforeach()
 

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "fixtures.h"
 
@@ -79,6 +81,80 @@ TEST(ConfigYaml, BadGainFilesAreRejectedNamingFileAndField) {
             std::string::npos);
   EXPECT_NE(errorOf([] { makeController("lqr", YAML::Node(), test::os4()); }).find("known: bel|pid"),
             std::string::npos);
+}
+
+std::string replacedIn(const std::string& path, const std::string& from, const std::string& to) {
+  std::string text = readFile(path);
+  const auto at = text.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "'" << from << "' is not in " << path;
+  else text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(ConfigYaml, EveryShippedConfigLoads) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(LIMBIC_SOURCE_DIR) + "/control/config")) {
+    const std::string path = entry.path().string();
+    ++files;
+    if (entry.path().filename() == "os4_params.yaml") {
+      EXPECT_EQ(errorOf([&] { loadQuadrotorParams(path); }), "");
+    } else {
+      EXPECT_EQ(errorOf([&] { makeController(loadControllerGains(path), test::os4()); }), "") << path;
+    }
+  }
+  EXPECT_GE(files, 4);
+}
+
+TEST(ConfigYaml, DuplicateKeysAreRejectedNamingFileAndKey) {
+  const std::string params = writeTemp("dup_params.yaml", replacedIn(kParamsPath, "  mass_kg: 0.65", "  mass_kg: 0.65\n  mass_kg: 65"));
+  EXPECT_EQ(errorOf([&] { loadQuadrotorParams(params); }), params + ": body: duplicate field 'mass_kg'");
+  const std::string gains = writeTemp("dup_gains.yaml", replacedIn(kPidPath, "roll: {kp:", "roll: {kp: 99, kp:"));
+  EXPECT_EQ(errorOf([&] { loadControllerGains(gains); }), gains + ": roll: duplicate field 'kp'");
+  const std::string sections = writeTemp("dup_sections.yaml", readFile(kPidPath) + "yaw: {kp: 1, ki: 0, kd: 0, integral_limit: 0}\n");
+  EXPECT_EQ(errorOf([&] { loadControllerGains(sections); }), sections + ": duplicate field 'yaw'");
+}
+
+TEST(ConfigYaml, UnknownKeysAreRejectedNamingFileAndKey) {
+  const std::string typo = writeTemp("typo.yaml", replacedIn(kPidPath, "roll: {kp:", "roll: {kdd: 99, kp:"));
+  EXPECT_EQ(errorOf([&] { makeController(loadControllerGains(typo), test::os4()); }),
+            typo + ": roll: unknown field 'kdd' (known: kp|ki|kd|integral_limit)");
+  const std::string bel = writeTemp("bel_typo.yaml", replacedIn(std::string(LIMBIC_SOURCE_DIR) + "/control/config/bel_gains.yaml",
+                                                                "yaw: {k1:", "yaw: {k7: 1, k1:"));
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(bel), test::os4()); }).find("yaw: unknown field 'k7'"),
+            std::string::npos);
+  const std::string section = writeTemp("extra_section.yaml", readFile(kPidPath) + "thrust: {kp: 1}\n");
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(section), test::os4()); }).find("unknown field 'thrust'"),
+            std::string::npos);
+  const std::string outer = writeTemp("outer_typo.yaml", replacedIn(kPidPath, "max_tilt_deg: 30", "max_tilt_deg: 30, ki_limit: 1"));
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(outer), test::os4()); }).find("position_xy: unknown field 'ki_limit'"),
+            std::string::npos);
+  const std::string params = writeTemp("params_typo.yaml", replacedIn(kParamsPath, "  mass_kg: 0.65", "  mass_kg: 0.65\n  mass_g: 650"));
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(params); }).find("params_typo.yaml: body: unknown field 'mass_g'"),
+            std::string::npos);
+  const std::string top = writeTemp("params_top.yaml", readFile(kParamsPath) + "battery: {cells: 3}\n");
+  EXPECT_NE(errorOf([&] { loadQuadrotorParams(top); }).find("params_top.yaml: unknown field 'battery'"), std::string::npos);
+}
+
+TEST(ConfigYaml, ParametersOutsideTheModelsRangeAreRejected) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"mass_kg: 0.65", "mass_kg: .nan"},          {"mass_kg: 0.65", "mass_kg: .inf"},
+      {"ixx_kgm2: 7.5e-3", "ixx_kgm2: 1e308"},     {"ixx_kgm2: 7.5e-3", "ixx_kgm2: 1e-300"},
+      {"ixx_kgm2: 7.5e-3", "ixx_kgm2: 0"},         {"thrust_factor_ns2: 3.13e-5", "thrust_factor_ns2: 1e308"},
+      {"speed_min_radps: 0.0", "speed_min_radps: -1"}, {"gear_efficiency: 0.9", "gear_efficiency: 1.5"},
+      {"voltage_max_v: 12.0", "voltage_max_v: 1e9"},
+  };
+  for (const auto& [from, to] : bad) {
+    const std::string path = writeTemp("range.yaml", replacedIn(kParamsPath, from, to));
+    const std::string field = to.substr(0, to.find(':'));
+    EXPECT_NE(errorOf([&] { loadQuadrotorParams(path); }).find("field '" + field + "'"), std::string::npos) << to;
+  }
+}
+
+TEST(ConfigYaml, ADirectoryOrAnEmptyFileIsNoConfig) {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  EXPECT_EQ(errorOf([&] { loadQuadrotorParams(dir); }), dir + ": is a directory, not a YAML file");
+  EXPECT_EQ(errorOf([&] { loadControllerGains(dir); }), dir + ": is a directory, not a YAML file");
+  EXPECT_EQ(errorOf([] { loadControllerGains("/dev/null"); }), "/dev/null: expected a YAML map at the top level");
 }
 
 TEST(ConfigYaml, SavedGainsReadBackToTheSameController) {

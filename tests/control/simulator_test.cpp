@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "control/simulator.h"
 #include "fixtures.h"
@@ -23,6 +25,30 @@ TEST(ClosedLoopSimulator, RejectsRatesThatAreNotAnIntegerRatio) {
   config.control_rate_hz = 100.0;
   EXPECT_THROW(ClosedLoopSimulator(test::os4(), test::os4(), test::defaultController("pid"), config),
                std::invalid_argument);
+}
+
+TEST(ClosedLoopSimulator, RatesOutsideTheirRangeAreRejectedByName) {
+  const auto problem = [](double physics_hz, double control_hz) -> std::string {
+    SimulationConfig config;
+    config.physics_rate_hz = physics_hz;
+    config.control_rate_hz = control_hz;
+    try {
+      validateRates(config, "--physics-rate", "--control-rate");
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double control_hz : {nan, inf, -inf, 0.0, -100.0, 0.5, 1e308, 2e4}) {
+    EXPECT_EQ(problem(1000.0, control_hz), "--control-rate: must be in [1, 10000] Hz") << control_hz;
+  }
+  for (double physics_hz : {nan, inf, 0.0, -1000.0, 1e308, 2e5}) {
+    EXPECT_EQ(problem(physics_hz, 100.0), "--physics-rate: must be in [1, 100000] Hz") << physics_hz;
+  }
+  EXPECT_EQ(problem(50.0, 100.0), "--physics-rate: must be an integer multiple of the --control-rate");
+  EXPECT_EQ(problem(1e5, 1e4), "");
 }
 
 TEST(ClosedLoopSimulator, SensorNoiseIsSeeded) {
