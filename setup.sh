@@ -1,5 +1,7 @@
 #!/bin/sh
 # Installs the Debian 12 packages limbic needs, skipping those already present.
+# clang, libclang-rt-14-dev (libFuzzer, sanitizer runtimes) and llvm (llvm-symbolizer for
+# readable sanitizer stacks) serve the fuzz stage of .ci/run; gcc's ASan/UBSan come with g++.
 # Idempotent: running it twice installs nothing the second time.
 set -eu
 
@@ -8,7 +10,8 @@ libeigen3-dev libfcl-dev libccd-dev libassimp-dev
 libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
 libgtest-dev libgmock-dev libbenchmark-dev
-python3 python3-matplotlib python3-numpy ompl-demos"
+python3 python3-matplotlib python3-numpy ompl-demos
+clang libclang-rt-14-dev llvm"
 
 missing=""
 for p in $PACKAGES; do

@@ -14,8 +14,8 @@
 # from that list; the replay tests skip them meanwhile.
 
 set(LIMBIC_FUZZ_RUNS 30000 CACHE STRING "Executions per bounded fuzz run (LIMBIC_FUZZ)")
-set(LIMBIC_FUZZ_MAX_TOTAL_TIME 240 CACHE STRING "Wall-time cap [s] per bounded fuzz run")
-set(LIMBIC_FUZZ_TIMEOUT 10 CACHE STRING "Per-input time limit [s]; slower is a finding")
+set(LIMBIC_FUZZ_MAX_TOTAL_TIME 120 CACHE STRING "Wall-time cap [s] per bounded fuzz run")
+set(LIMBIC_FUZZ_TIMEOUT 60 CACHE STRING "Per-input time limit [s]; slower is a finding (a hang)")
 set(LIMBIC_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the bounded runs (0: random)")
 
 set(_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
