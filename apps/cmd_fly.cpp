@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +34,7 @@ struct FlyOptions {
   std::string controllers = "bel,pid";
   std::vector<std::string> gains_files;
   std::string params_file;
-  std::uint64_t seed = 1;
+  std::string seed = "1";  ///< parsed by seedValue: CLI11 would wrap "-1" to 2^64 - 1
   std::string out_dir = "results/fly";
   double physics_rate_hz = 1000.0;
   double control_rate_hz = 100.0;
@@ -41,27 +42,22 @@ struct FlyOptions {
   bool plots = true;
 };
 
-std::vector<std::string> splitCommaList(const std::string& list) {
-  std::vector<std::string> items;
-  std::stringstream stream(list);
-  for (std::string item; std::getline(stream, item, ',');) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
-
 /// One controller per requested name: the gains file that names it, else the shipped default.
 std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& options,
                                                          const QuadrotorParams& nominal) {
-  const std::vector<std::string> names = splitCommaList(options.controllers);
-  if (names.empty()) throw std::invalid_argument("--controller: no controller given");
+  const std::vector<std::string> names = distinctNames(options.controllers, "--controller");
+  for (const std::string& name : names) requireRegisteredController(name, "--controller");
   std::map<std::string, ControllerGains> gains_by_name;
   for (const std::string& path : options.gains_files) {
     ControllerGains gains = loadControllerGains(path);
     if (std::find(names.begin(), names.end(), gains.controller) == names.end()) {
       throw std::invalid_argument(path + ": gains for '" + gains.controller + "', which --controller does not fly");
     }
-    gains_by_name[gains.controller] = std::move(gains);
+    const auto [earlier, inserted] = gains_by_name.emplace(gains.controller, gains);
+    if (!inserted) {
+      throw std::invalid_argument("--gains: " + earlier->second.source + " and " + path + " both give gains for '" +
+                                  gains.controller + "'");
+    }
   }
   std::vector<std::unique_ptr<Controller>> controllers;
   for (const std::string& name : names) {
@@ -72,19 +68,52 @@ std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& optio
   return controllers;
 }
 
+RotorModel parseRotorModel(const std::string& name) {
+  if (name == "dc") return RotorModel::kDcMotor;
+  if (name == "first-order") return RotorModel::kFirstOrder;
+  throw std::invalid_argument("--rotor-model: unknown model '" + name + "' (known: dc|first-order)");
+}
+
 std::vector<Scenario> requestedScenarios(const std::string& name) {
   if (name.empty()) throw std::invalid_argument("fly: --scenario is required (takeoff|square|disturbance|uncertainty|all)");
   std::vector<Scenario> scenarios;
+  const std::vector<std::string> known = scenarioNames();
+  if (name != "all" && std::find(known.begin(), known.end(), name) == known.end()) {
+    throw std::invalid_argument("--scenario: unknown scenario '" + name +
+                                "' (known: takeoff|square|disturbance|uncertainty|all)");
+  }
   for (const std::string& each : name == "all" ? scenarioNames() : std::vector<std::string>{name}) {
     for (Scenario& s : makeScenarios(each)) scenarios.push_back(std::move(s));
   }
   return scenarios;
 }
 
-RotorModel parseRotorModel(const std::string& name) {
-  if (name == "dc") return RotorModel::kDcMotor;
-  if (name == "first-order") return RotorModel::kFirstOrder;
-  throw std::invalid_argument("--rotor-model: unknown model '" + name + "' (known: dc|first-order)");
+std::uint64_t seedValue(const std::string& text) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw std::invalid_argument("--seed: '" + text + "' is not an integer in [0, 18446744073709551615]");
+  }
+  return seed;
+}
+
+/// Everything the flights read from the command line besides the controllers, checked before
+/// anything is flown or written.
+SimulationConfig simulationConfig(const FlyOptions& options) {
+  SimulationConfig config;
+  config.physics_rate_hz = options.physics_rate_hz;
+  config.control_rate_hz = options.control_rate_hz;
+  config.rotor_model = parseRotorModel(options.rotor_model);
+  config.seed = seedValue(options.seed);
+  validateRates(config, "--physics-rate", "--control-rate");
+  return config;
+}
+
+void createRunDir(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw std::invalid_argument("--out: cannot create " + dir.string() + " (" + error.message() + ")");
 }
 
 void writeTrajectoryCsv(const FlightResult& result, const fs::path& path) {
@@ -112,15 +141,17 @@ nlohmann::json summaryJson(const FlightResult& result) {
   return {{"scenario", result.scenario},
           {"controller", result.controller},
           {"stable", m.stable},
-          {"rmse_position_m", m.rmse_position_m},
-          {"max_position_error_m", m.max_position_error_m},
-          {"max_attitude_deg", m.max_attitude_deg},
-          {"overshoot_z_m", m.overshoot_z_m},
-          {"settling_time_s", m.settling_time_s},
-          {"control_effort", m.control_effort},
-          {"energy_j", m.energy_j},
+          {"diverged", m.diverged},
+          {"diverged_at_s", jsonNumber(m.diverged_at_s)},
+          {"rmse_position_m", jsonNumber(m.rmse_position_m)},
+          {"max_position_error_m", jsonNumber(m.max_position_error_m)},
+          {"max_attitude_deg", jsonNumber(m.max_attitude_deg)},
+          {"overshoot_z_m", jsonNumber(m.overshoot_z_m)},
+          {"settling_time_s", jsonNumber(m.settling_time_s)},
+          {"control_effort", jsonNumber(m.control_effort)},
+          {"energy_j", jsonNumber(m.energy_j)},
           {"sim_steps", m.sim_steps},
-          {"flight_time_s", m.flight_time_s}};
+          {"flight_time_s", jsonNumber(m.flight_time_s)}};
 }
 
 void writeJson(const nlohmann::json& json, const fs::path& path) {
@@ -129,36 +160,31 @@ void writeJson(const nlohmann::json& json, const fs::path& path) {
   out << json.dump(2) << "\n";
 }
 
-std::string formatNumber(double value, int precision) {
-  if (std::isnan(value)) return "n/a";
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(precision) << value;
-  return text.str();
-}
-
 /// table.md, table.csv and table.json: one row per (scenario, controller) run.
 void writeComparisonTable(const std::vector<FlightResult>& results, const fs::path& dir) {
   nlohmann::json rows = nlohmann::json::array();
   std::ofstream csv(dir / "table.csv");
   std::ofstream md(dir / "table.md");
   if (!csv || !md) throw std::runtime_error("cannot write the comparison table in " + dir.string());
-  csv << "scenario,controller,stable,rmse_position_m,max_position_error_m,max_attitude_deg,overshoot_z_m,"
-         "settling_time_s,control_effort,energy_j,sim_steps\n";
-  md << "| scenario | controller | stable | RMSE pos [m] | max pos err [m] | max attitude [deg] | "
+  csv << "scenario,controller,stable,diverged,diverged_at_s,rmse_position_m,max_position_error_m,max_attitude_deg,"
+         "overshoot_z_m,settling_time_s,control_effort,energy_j,sim_steps\n";
+  md << "| scenario | controller | stable | diverged at [s] | RMSE pos [m] | max pos err [m] | max attitude [deg] | "
         "overshoot z [m] | settling [s] | effort ∫ΣU² dt | energy [J] | sim steps |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FlightResult& r : results) {
     const FlightMetrics& m = r.metrics;
     rows.push_back(summaryJson(r));
     csv << r.scenario << ',' << r.controller << ',' << (m.stable ? "true" : "false") << ','
-        << m.rmse_position_m << ',' << m.max_position_error_m << ',' << m.max_attitude_deg << ','
-        << m.overshoot_z_m << ',' << m.settling_time_s << ',' << m.control_effort << ',' << m.energy_j << ','
-        << m.sim_steps << '\n';
+        << (m.diverged ? "true" : "false") << ',' << csvNumber(m.diverged_at_s) << ','
+        << csvNumber(m.rmse_position_m) << ',' << csvNumber(m.max_position_error_m) << ','
+        << csvNumber(m.max_attitude_deg) << ',' << csvNumber(m.overshoot_z_m) << ','
+        << csvNumber(m.settling_time_s) << ',' << csvNumber(m.control_effort) << ',' << csvNumber(m.energy_j)
+        << ',' << m.sim_steps << '\n';
     md << "| " << r.scenario << " | " << r.controller << " | " << (m.stable ? "yes" : "no") << " | "
-       << formatNumber(m.rmse_position_m, 4) << " | " << formatNumber(m.max_position_error_m, 4) << " | "
-       << formatNumber(m.max_attitude_deg, 2) << " | " << formatNumber(m.overshoot_z_m, 4) << " | "
-       << formatNumber(m.settling_time_s, 2) << " | " << formatNumber(m.control_effort, 1) << " | "
-       << formatNumber(m.energy_j, 1) << " | " << m.sim_steps << " |\n";
+       << textNumber(m.diverged_at_s, 2) << " | " << textNumber(m.rmse_position_m, 4) << " | "
+       << textNumber(m.max_position_error_m, 4) << " | " << textNumber(m.max_attitude_deg, 2) << " | "
+       << textNumber(m.overshoot_z_m, 4) << " | " << textNumber(m.settling_time_s, 2) << " | "
+       << textNumber(m.control_effort, 1) << " | " << textNumber(m.energy_j, 1) << " | " << m.sim_steps << " |\n";
   }
   writeJson(rows, dir / "table.json");
 }
@@ -166,9 +192,9 @@ void writeComparisonTable(const std::vector<FlightResult>& results, const fs::pa
 void printSummaryLine(const FlightResult& r) {
   const FlightMetrics& m = r.metrics;
   std::cout << std::left << std::setw(20) << r.scenario << std::setw(5) << r.controller
-            << (m.stable ? " stable  " : " UNSTABLE") << "  rmse " << formatNumber(m.rmse_position_m, 4)
-            << " m  max err " << formatNumber(m.max_position_error_m, 4) << " m  max att "
-            << formatNumber(m.max_attitude_deg, 2) << " deg  settle " << formatNumber(m.settling_time_s, 2)
+            << (m.stable ? " stable  " : m.diverged ? " DIVERGED" : " UNSTABLE") << "  rmse " << textNumber(m.rmse_position_m, 4)
+            << " m  max err " << textNumber(m.max_position_error_m, 4) << " m  max att "
+            << textNumber(m.max_attitude_deg, 2) << " deg  settle " << textNumber(m.settling_time_s, 2)
             << " s\n";
 }
 
@@ -177,21 +203,22 @@ int runFly(const FlyOptions& options) {
       options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file;
   const QuadrotorParams nominal = loadQuadrotorParams(params_path);
   const auto controllers = makeControllers(options, nominal);
+  const SimulationConfig simulation = simulationConfig(options);
   if (!options.world.empty()) {
     if (!options.scenario.empty())
       throw std::invalid_argument("fly: give either a WORLD (co-design) or --scenario, not both");
     return runCoDesignFlights({options.world, options.query, options.planner, options.out_dir,
-                               options.plots},
+                               options.plots, simulation},
                               controllers, nominal);
   }
+  if (!options.query.empty() || !options.planner.empty())
+    throw std::invalid_argument("fly: --query and --planner need a WORLD; --scenario flights do not plan");
   const std::vector<Scenario> scenarios = requestedScenarios(options.scenario);
   RunOptions run;
-  run.simulation.physics_rate_hz = options.physics_rate_hz;
-  run.simulation.control_rate_hz = options.control_rate_hz;
-  run.simulation.rotor_model = parseRotorModel(options.rotor_model);
-  run.simulation.seed = options.seed;
+  run.simulation = simulation;
 
   const fs::path out_dir(options.out_dir);
+  prepareOutDir(options.out_dir);
   const bool flat = scenarios.size() == 1 && controllers.size() == 1;
   std::vector<FlightResult> results;
   for (const Scenario& scenario : scenarios) {
@@ -200,11 +227,15 @@ int runFly(const FlyOptions& options) {
     for (const auto& controller : controllers) {
       FlightResult result = runScenario(scenario, *controller, nominal, run);
       const fs::path run_dir = flat ? out_dir : scenario_dir / controller->name();
-      fs::create_directories(run_dir);
+      createRunDir(run_dir);
       writeTrajectoryCsv(result, run_dir / "trajectory.csv");
       writeJson(summaryJson(result), run_dir / "summary.json");
       plot_args.push_back(controller->name() + "=" + (run_dir / "trajectory.csv").string());
       printSummaryLine(result);
+      if (result.metrics.diverged) {
+        reportDivergence("fly", result.scenario + "/" + result.controller, result.metrics.diverged_at_s,
+                         result.metrics.flight_time_s);
+      }
       result.log.clear();
       results.push_back(std::move(result));
     }
@@ -226,18 +257,24 @@ void addFlyCommand(CLI::App& root, int& exit_code) {
   CLI::App* fly = root.add_subcommand(
       "fly", "Fly the seed's controller scenarios (chapter 2.4), or the co-design loop in a WORLD (chapter 6)");
   fly->add_option("world", options->world,
-                  "World YAML: fly the online BEL planning + control co-design loop in it");
-  fly->add_option("--query", options->query, "Query of the world to fly (default: its first)");
-  fly->add_option("--planner", options->planner, "Online planner of the co-design loop (bel)");
+                  "World YAML: fly the online BEL planning + control co-design loop in it")
+      ->check(nonEmpty());
+  fly->add_option("--query", options->query, "Query of the world to fly (default: its first)")->check(nonEmpty());
+  fly->add_option("--planner", options->planner, "Online planner of the co-design loop (bel)")->check(nonEmpty());
   fly->add_option("--scenario", options->scenario, "takeoff|square|disturbance|uncertainty|all");
   fly->add_option("--controller", options->controllers, "Comma-separated controller names (bel,pid)")
       ->capture_default_str();
-  fly->add_option("--gains", options->gains_files, "Gains YAML (its 'controller' key says whose); repeatable");
-  fly->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)");
-  fly->add_option("--seed", options->seed, "Sensor-noise seed")->capture_default_str();
+  fly->add_option("--gains", options->gains_files, "Gains YAML (its 'controller' key says whose); repeatable")
+      ->check(nonEmpty());
+  fly->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)")
+      ->check(nonEmpty());
+  fly->add_option("--seed", options->seed, "Sensor-noise seed, an integer >= 0")->capture_default_str();
   fly->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
-  fly->add_option("--physics-rate", options->physics_rate_hz, "RK4 rate [Hz]")->capture_default_str();
-  fly->add_option("--control-rate", options->control_rate_hz, "Controller rate [Hz]")->capture_default_str();
+  fly->add_option("--physics-rate", options->physics_rate_hz,
+                  "RK4 rate [Hz], an integer multiple of the control rate, at most 100000")
+      ->capture_default_str();
+  fly->add_option("--control-rate", options->control_rate_hz, "Controller rate [Hz], 1 to 10000")
+      ->capture_default_str();
   fly->add_option("--rotor-model", options->rotor_model, "dc (eq. 6.3 motors) | first-order")->capture_default_str();
   fly->add_flag("!--no-plots", options->plots, "Skip the PNG plots");
   fly->callback([options, &exit_code] { exit_code = runFly(*options); });

@@ -3,12 +3,15 @@
 // JSON report with the before/after cost and RMSE.
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
+#include "apps/codesign_flight.h"
 #include "apps/commands.h"
 #include "control/gain_tuning.h"
 #include "control/yaml_fields.h"
@@ -16,6 +19,8 @@
 namespace limbic::app {
 
 namespace {
+
+constexpr double kMaxRelativeStep = 0.5;
 
 struct TuneOptions {
   std::string controller;
@@ -61,12 +66,37 @@ ControllerGains initialGains(const TuneOptions& o) {
 }
 
 std::vector<Scenario> tuningScenarios(const std::vector<std::string>& names) {
-  if (names.empty()) throw std::invalid_argument("tune: --scenario is required (takeoff|square|disturbance|uncertainty)");
   std::vector<Scenario> scenarios;
   for (const std::string& name : names) {
-    for (Scenario& s : makeScenarios(name)) scenarios.push_back(std::move(s));
+    try {
+      for (Scenario& s : makeScenarios(name)) scenarios.push_back(std::move(s));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--scenario: ") + e.what());
+    }
   }
   return scenarios;
+}
+
+/// Checks that `path` can be written without writing it: an existing file is opened for
+/// appending (which leaves it as it is), a new one is created and removed again.
+void requireWritableFile(const std::string& path, const std::string& flag) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw std::invalid_argument(flag + ": empty file name");
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw std::invalid_argument(flag + ": " + path + " is a directory");
+  const bool existed = fs::exists(path, error);
+  if (!std::ofstream(path, std::ios::app)) throw std::invalid_argument(flag + ": cannot write " + path);
+  if (!existed) fs::remove(path, error);
+}
+
+/// The numeric flags, with the ranges the solver needs, before anything is flown.
+void validateNumbers(const TuneOptions& o) {
+  if (o.max_iterations < 1) throw std::invalid_argument("--max-iterations: must be >= 1");
+  if (!std::isfinite(o.effort_weight) || o.effort_weight < 0.0)
+    throw std::invalid_argument("--effort-weight: must be a finite number >= 0");
+  // A relative step of 1 or more would probe gains of 0 and below, which every bound excludes.
+  if (!(o.relative_step > 0.0 && o.relative_step <= kMaxRelativeStep))
+    throw std::invalid_argument("--relative-step: must be in (0, 0.5]");
 }
 
 /// The fitted gains under a header saying how they were made. The starting file's YAML with the
@@ -95,9 +125,11 @@ nlohmann::json evaluationJson(const GainEvaluation& e) {
   for (const FlightResult& f : e.flights) {
     flights.push_back({{"scenario", f.scenario},
                        {"stable", f.metrics.stable},
-                       {"rmse_position_m", f.metrics.rmse_position_m},
-                       {"max_position_error_m", f.metrics.max_position_error_m},
-                       {"control_effort", f.metrics.control_effort}});
+                       {"diverged", f.metrics.diverged},
+                       {"diverged_at_s", jsonNumber(f.metrics.diverged_at_s)},
+                       {"rmse_position_m", jsonNumber(f.metrics.rmse_position_m)},
+                       {"max_position_error_m", jsonNumber(f.metrics.max_position_error_m)},
+                       {"control_effort", jsonNumber(f.metrics.control_effort)}});
   }
   return flights;
 }
@@ -132,9 +164,11 @@ void printResult(const GainTuningResult& r) {
             << r.initial.rmse_m << " -> " << r.final.rmse_m << " m   " << r.iterations << " iterations, "
             << r.termination << "\n";
   for (std::size_t s = 0; s < r.final.flights.size(); ++s) {
+    const FlightMetrics& final = r.final.flights[s].metrics;
     std::cout << "  " << std::left << std::setw(20) << r.final.flights[s].scenario << " RMSE "
-              << r.initial.flights[s].metrics.rmse_position_m << " -> " << r.final.flights[s].metrics.rmse_position_m
-              << " m" << (r.final.flights[s].metrics.stable ? "" : " (UNSTABLE)") << "\n";
+              << textNumber(r.initial.flights[s].metrics.rmse_position_m, 6) << " -> "
+              << textNumber(final.rmse_position_m, 6) << " m"
+              << (final.stable ? "" : final.diverged ? " (DIVERGED)" : " (UNSTABLE)") << "\n";
   }
   for (std::size_t i = 0; i < r.tunables.size(); ++i) {
     std::cout << "  " << std::left << std::setw(14) << r.tunables[i].name << r.initial_values[i] << " -> "
@@ -142,13 +176,36 @@ void printResult(const GainTuningResult& r) {
   }
 }
 
+/// One stderr line per flight the fitted gains let diverge (see the report for the others).
+void reportDivergences(const GainTuningResult& r) {
+  for (const FlightResult& f : r.final.flights) {
+    if (f.metrics.diverged) {
+      reportDivergence("tune", f.scenario + "/" + f.controller + " with the fitted gains", f.metrics.diverged_at_s,
+                       f.metrics.flight_time_s);
+    }
+  }
+}
+
 int runTune(TuneOptions options) {
+  requireRegisteredController(options.controller, "--controller");
+  validateNumbers(options);
+  // CLI11 would split "a,,b" and drop the empty item, so the lists arrive unsplit.
+  options.scenarios = distinctNames(joined(options.scenarios), "--scenario");
+  if (!options.fixed_gains.empty()) options.fixed_gains = distinctNames(joined(options.fixed_gains), "--fix");
+  if (!options.out_file.empty()) requireWritableFile(options.out_file, "--out");
+  if (!options.report_file.empty()) requireWritableFile(options.report_file, "--report");
+  if (!options.out_file.empty() && options.out_file == options.report_file)
+    throw std::invalid_argument("--report: the same file as --out");
   const QuadrotorParams nominal = loadQuadrotorParams(
       options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file);
   const ControllerGains initial = initialGains(options);
   const std::vector<Scenario> scenarios = tuningScenarios(options.scenarios);
   GainTuningOptions tuning;
-  tuning.tunables = withoutGains(defaultTunableGains(options.controller), options.fixed_gains);
+  try {
+    tuning.tunables = withoutGains(defaultTunableGains(options.controller), options.fixed_gains);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--fix: ") + e.what());
+  }
   tuning.effort_weight = options.effort_weight;
   tuning.max_iterations = options.max_iterations;
   tuning.relative_step = options.relative_step;
@@ -159,6 +216,7 @@ int runTune(TuneOptions options) {
   }
   const GainTuningResult result = tuneGains(initial, scenarios, nominal, tuning);
   printResult(result);
+  reportDivergences(result);
   if (!options.out_file.empty()) writeGainsFile(result, options);
   if (!options.report_file.empty()) writeReport(result, options);
   const bool failed = result.termination == "FAILURE" || !result.final.all_stable;
@@ -173,19 +231,20 @@ void addTuneCommand(CLI::App& root, int& exit_code) {
       "tune", "Fit controller gains to simulated maneuvers by nonlinear least squares (Ceres)");
   tune->add_option("--controller", options->controller, "Controller whose gains to fit (pid|bel)")->required();
   tune->add_option("--scenario", options->scenarios, "Comma-separated maneuvers fitted together (takeoff,square,...)")
-      ->delimiter(',')
       ->required();
-  tune->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)");
-  tune->add_option("--init", options->init_file, "Starting gains YAML (default: the shipped gains)");
+  tune->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)")
+      ->check(nonEmpty());
+  tune->add_option("--init", options->init_file, "Starting gains YAML (default: the shipped gains)")
+      ->check(nonEmpty());
   tune->add_option("--fix", options->fixed_gains,
-                   "Comma-separated tunable gains held at their start (e.g. altitude.ki; see the report's bounds)")
-      ->delimiter(',');
-  tune->add_option("--out", options->out_file, "Write the fitted gains YAML here");
-  tune->add_option("--report", options->report_file, "Write the JSON report here");
-  tune->add_option("--max-iterations", options->max_iterations, "Solver iterations")->capture_default_str();
+                   "Comma-separated tunable gains held at their start (e.g. altitude.ki; see the report's bounds)");
+  tune->add_option("--out", options->out_file, "Write the fitted gains YAML here")->check(nonEmpty());
+  tune->add_option("--report", options->report_file, "Write the JSON report here")->check(nonEmpty());
+  tune->add_option("--max-iterations", options->max_iterations, "Solver iterations, >= 1")->capture_default_str();
   tune->add_option("--effort-weight", options->effort_weight, "Weight of the control-effort residual [m² per N² or (N·m)²]")
       ->capture_default_str();
-  tune->add_option("--relative-step", options->relative_step, "Central-difference step relative to each gain")
+  tune->add_option("--relative-step", options->relative_step,
+                   "Central-difference step relative to each gain, in (0, 0.5]")
       ->capture_default_str();
   tune->add_flag("--quiet", options->quiet, "No per-iteration progress");
   tune->callback([options, &exit_code] { exit_code = runTune(*options); });

@@ -2,10 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "apps/commands.h"
@@ -23,9 +25,11 @@ const Query& requestedQuery(const World& world, const std::string& name) {
   return world.queries().front();
 }
 
+double flightTime_s(const CoDesignResult& r) { return r.log.empty() ? 0.0 : r.log.back().time_s; }
+
 void writeFlightCsv(const CoDesignResult& result, const std::string& file) {
   std::ofstream out(file);
-  if (!out) throw std::invalid_argument("cannot write " + file);
+  if (!out) throw std::runtime_error("cannot write " + file);
   out << "time_s,waypoint_x_m,waypoint_y_m,waypoint_z_m,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
          "u1_n,u2_nm,u3_nm,u4_nm\n"
       << std::setprecision(7);
@@ -39,11 +43,6 @@ void writeFlightCsv(const CoDesignResult& result, const std::string& file) {
   }
 }
 
-/// NaN (a goal never reached) has no JSON number; it is written as null.
-nlohmann::json numberOrNull(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
-
 nlohmann::json summaryJson(const World& world, const Query& query, const CoDesignResult& r) {
   nlohmann::json summary = {{"world", world.name()},
                             {"query", query.name},
@@ -51,26 +50,37 @@ nlohmann::json summaryJson(const World& world, const Query& query, const CoDesig
                             {"controller", r.controller},
                             {"success", r.success},
                             {"collided", r.collided},
-                            {"time_to_goal_s", numberOrNull(r.time_to_goal_s)},
-                            {"rmse_to_path_m", r.rmse_to_path_m},
-                            {"control_effort", r.control_effort},
-                            {"min_clearance_m", r.min_clearance_m},
+                            {"diverged", r.diverged},
+                            {"diverged_at_s", jsonNumber(r.diverged_at_s)},
+                            {"time_to_goal_s", jsonNumber(r.time_to_goal_s)},
+                            {"rmse_to_path_m", jsonNumber(r.rmse_to_path_m)},
+                            {"control_effort", jsonNumber(r.control_effort)},
+                            {"min_clearance_m", jsonNumber(r.min_clearance_m)},
                             {"route_replans", r.route_replans},
                             {"sim_steps", r.sim_steps},
-                            {"flight_time_s", r.log.empty() ? 0.0 : r.log.back().time_s}};
+                            {"flight_time_s", flightTime_s(r)}};
   if (r.first_collision) {
     const Eigen::Vector3d& p = r.first_collision->point;
-    summary["first_collision_m"] = {p.x(), p.y(), p.z()};
+    summary["first_collision_m"] = {jsonNumber(p.x()), jsonNumber(p.y()), jsonNumber(p.z())};
+    summary["first_collision_s"] = jsonNumber(r.first_collision_s);
   }
   return summary;
 }
 
+/// Either where the flight first hit something, or its clearance: a collided flight has none.
+std::string collisionText(const CoDesignResult& r) {
+  if (!r.first_collision) return "no collision, min clearance to obstacles " + textNumber(r.min_clearance_m, 3) + " m";
+  const Eigen::Vector3d& p = r.first_collision->point;
+  const bool left_bounds = r.first_collision->reason == PathViolation::Reason::kOutOfBounds;
+  return std::string(left_bounds ? "LEFT THE BOUNDS" : "COLLIDED") + " at t = " + textNumber(r.first_collision_s, 2) +
+         " s (" + textNumber(p.x(), 2) + ", " + textNumber(p.y(), 2) + ", " + textNumber(p.z(), 2) + ")";
+}
+
 void printSummaryLine(const CoDesignResult& r) {
-  std::cout << std::left << std::setw(5) << r.controller << (r.success ? " reached goal" : " FAILED")
-            << (r.collided ? ", COLLIDED" : ", no collision") << std::fixed << std::setprecision(2)
-            << "  time " << r.time_to_goal_s << " s  rmse to path " << std::setprecision(3)
-            << r.rmse_to_path_m << " m  min clearance " << r.min_clearance_m << " m  effort "
-            << std::setprecision(1) << r.control_effort << "\n";
+  std::cout << std::left << std::setw(5) << r.controller
+            << (r.success ? " reached goal" : r.diverged ? " FAILED (diverged)" : " FAILED") << ", "
+            << collisionText(r) << "  time " << textNumber(r.time_to_goal_s, 2) << " s  rmse to path "
+            << textNumber(r.rmse_to_path_m, 3) << " m  effort " << textNumber(r.control_effort, 1) << "\n";
 }
 
 }  // namespace
@@ -84,16 +94,22 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
   const auto world = World::load(request.world_file);
   const Query& query = requestedQuery(*world, request.query);
   const double radius_m = query.robot_radius_m.value_or(world->defaultRobotRadius());
-  prepareOutputDir(request.out_dir);
+  prepareOutDir(request.out_dir);
 
   nlohmann::json summaries = nlohmann::json::array();
   std::vector<std::string> plot_args = {"--obstacles", request.out_dir + "/obstacles.csv",
                                         "--out-dir", request.out_dir, "--title",
                                         world->name() + " / " + query.name};
   bool all_succeeded = true;
+  CoDesignOptions options;
+  options.simulation = request.simulation;
   for (const auto& controller : controllers) {
     const CoDesignResult result =
-        flyCoDesign(world, radius_m, query.start, query.goal, *controller, nominal);
+        flyCoDesign(world, radius_m, query.start, query.goal, *controller, nominal, options);
+    if (result.diverged) {
+      reportDivergence("fly", world->name() + "/" + query.name + "/" + result.controller, result.diverged_at_s,
+                       flightTime_s(result));
+    }
     const std::string flight_csv = request.out_dir + "/flight_" + result.controller + ".csv";
     writeFlightCsv(result, flight_csv);
     writePathCsv(request.out_dir + "/planned_" + result.controller + ".csv", result.planned);
@@ -104,7 +120,7 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
   }
   const std::string summary_file = request.out_dir + "/summary.json";
   std::ofstream summary(summary_file);
-  if (!(summary << summaries.dump(2) << "\n")) throw std::invalid_argument("cannot write " + summary_file);
+  if (!(summary << summaries.dump(2) << "\n")) throw std::runtime_error("cannot write " + summary_file);
   if (request.plots) {
     writeObstacleSlicesCsv(request.out_dir + "/obstacles.csv", {{world, query.name, query.start}});
     runPlotScript("plot_codesign.py", plot_args);
@@ -112,6 +128,63 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
   std::cout << "wrote " << request.out_dir << "/{summary.json, flight_*.csv, planned_*.csv"
             << (request.plots ? ", codesign.png" : "") << "}\n";
   return all_succeeded ? kExitOk : kExitTaskFailed;
+}
+
+nlohmann::json jsonNumber(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::string csvNumber(double value) {
+  if (!std::isfinite(value)) return "";
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+std::string textNumber(double value, int precision) {
+  if (!std::isfinite(value)) return "n/a";
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(precision) << value;
+  return text.str();
+}
+
+std::vector<std::string> distinctNames(const std::vector<std::string>& names, const std::string& flag) {
+  if (names.empty()) throw std::invalid_argument(flag + ": no name given");
+  for (auto it = names.begin(); it != names.end(); ++it) {
+    if (it->empty()) throw std::invalid_argument(flag + ": an empty name in the list");
+    if (std::find(names.begin(), it, *it) != it) throw std::invalid_argument(flag + ": '" + *it + "' is listed twice");
+  }
+  return names;
+}
+
+std::vector<std::string> distinctNames(const std::string& list, const std::string& flag) {
+  std::vector<std::string> names;
+  std::stringstream stream(list);
+  for (std::string item; std::getline(stream, item, ',');) names.push_back(item);
+  // getline drops a trailing empty item ("bel,"), which is as much a typo as "bel,,pid".
+  if (!list.empty() && list.back() == ',') names.emplace_back();
+  return distinctNames(names, flag);
+}
+
+CLI::Validator nonEmpty() {
+  return CLI::Validator([](const std::string& value) { return value.empty() ? std::string("empty name") : std::string(); },
+                        "NOT EMPTY");
+}
+
+void prepareOutDir(const std::string& dir) {
+  if (dir.empty()) throw std::invalid_argument("--out: empty folder name");
+  try {
+    prepareOutputDir(dir);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--out: ") + e.what());
+  }
+}
+
+void reportDivergence(const std::string& command, const std::string& flight, double diverged_at_s,
+                      double covered_s) {
+  std::cerr << "limbic: " << command << ": " << flight << " diverged at t = " << textNumber(diverged_at_s, 2)
+            << " s (non-finite state or control input); metrics cover the first " << textNumber(covered_s, 2)
+            << " s\n";
 }
 
 }  // namespace limbic::app

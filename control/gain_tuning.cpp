@@ -201,7 +201,11 @@ std::vector<TunableGain> defaultTunableGains(const std::string& controller) {
 std::vector<TunableGain> withoutGains(std::vector<TunableGain> tunables, const std::vector<std::string>& fixed) {
   for (const std::string& name : fixed) {
     const auto it = std::find_if(tunables.begin(), tunables.end(), [&](const TunableGain& t) { return t.name == name; });
-    if (it == tunables.end()) throw std::invalid_argument("tune: no tunable gain '" + name + "' to fix");
+    if (it == tunables.end()) {
+      std::string names;
+      for (const TunableGain& t : tunables) names += (names.empty() ? "" : "|") + t.name;
+      throw std::invalid_argument("no tunable gain '" + name + "' to fix (tunable: " + names + ")");
+    }
     tunables.erase(it);
   }
   return tunables;

@@ -44,8 +44,17 @@ Eigen::Vector4d normalisedEffort(const ControlInput& u, const QuadrotorParams& p
 
 bool attitudeDiverged(const QuadrotorState& state) {
   constexpr double kMaxTilt_rad = 60.0 * M_PI / 180.0;
-  return !state.x.allFinite() || std::abs(state.euler()[0]) > kMaxTilt_rad ||
-         std::abs(state.euler()[1]) > kMaxTilt_rad;
+  return std::abs(state.euler()[0]) > kMaxTilt_rad || std::abs(state.euler()[1]) > kMaxTilt_rad;
+}
+
+/// Time at which a trajectory reaches `violation`, interpolated along its segment.
+double violationTime(const PathViolation& violation, const std::vector<Eigen::Vector3d>& points,
+                     const std::vector<double>& times_s) {
+  const std::size_t i = violation.segment;
+  if (i + 1 >= points.size()) return times_s[i];
+  const double length_m = (points[i + 1] - points[i]).norm();
+  const double fraction = length_m > 0.0 ? (violation.point - points[i]).norm() / length_m : 0.0;
+  return times_s[i] + std::clamp(fraction, 0.0, 1.0) * (times_s[i + 1] - times_s[i]);
 }
 
 /// The planner keeps the safety margin everywhere, so start and goal must have it too.
@@ -240,7 +249,7 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
     if ((waypoint - result.planned.back()).norm() > 0.01) result.planned.push_back(waypoint);
     previous_waypoint = waypoint;
 
-    sim.step(reference);
+    if (!sim.step(reference)) break;
     const QuadrotorState& flown = sim.state();
     result.log.push_back({sim.time_s(), waypoint, flown.position(), flown.euler(),
                           sim.desiredInput()});
@@ -252,6 +261,8 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
       break;
     }
   }
+  result.diverged = sim.diverged();
+  result.diverged_at_s = sim.divergedAt_s();
   result.route_replans = planner.routeReplans();
   result.sim_steps = sim.physicsSteps();
 
@@ -264,6 +275,7 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
   }
   result.first_collision = body_checker.validateTrajectory(positions, times);
   result.collided = result.first_collision.has_value();
+  if (result.collided) result.first_collision_s = violationTime(*result.first_collision, positions, times);
   result.min_clearance_m = std::numeric_limits<double>::infinity();
   double squared_error_sum = 0.0;
   for (const CoDesignSample& s : result.log) {
@@ -273,8 +285,10 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
                                       body_checker.clearance(s.position_m, at_flight_time).distance_m);
     squared_error_sum += std::pow(distanceToPolyline(s.position_m, result.planned), 2);
   }
-  result.rmse_to_path_m =
-      result.log.empty() ? 0.0 : std::sqrt(squared_error_sum / static_cast<double>(result.log.size()));
+  if (result.collided) result.min_clearance_m = 0.0;
+  result.rmse_to_path_m = result.log.empty()
+                              ? std::numeric_limits<double>::quiet_NaN()
+                              : std::sqrt(squared_error_sum / static_cast<double>(result.log.size()));
   result.success = std::isfinite(result.time_to_goal_s) && !result.collided;
   return result;
 }

@@ -58,15 +58,23 @@ struct CoDesignSample {
   ControlInput desired_input = ControlInput::Zero();
 };
 
+/// A flight that diverges (a non-finite state, input or rotor command) stops at the last finite
+/// control period; the log, the collision check and the metrics cover only that flown part.
 struct CoDesignResult {
   std::string controller;
   bool success = false;   ///< reached and settled at the goal without collision
   bool collided = false;  ///< from the FCL check of the flown body at the time of flight
   std::optional<PathViolation> first_collision;
+  double first_collision_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN without collision
+  bool diverged = false;
+  double diverged_at_s = std::numeric_limits<double>::quiet_NaN();  ///< end of the diverged period
   double time_to_goal_s = 0.0;   ///< NaN when the goal was not reached
-  double rmse_to_path_m = 0.0;   ///< vehicle to the planned waypoint polyline
+  double rmse_to_path_m = 0.0;   ///< vehicle to the planned waypoint polyline; NaN with no log
   double control_effort = 0.0;   ///< ∫ Σ U_i² dt
-  double min_clearance_m = 0.0;  ///< of the flown body, moving obstacles at flight time
+  /// Least distance of the flown body (at the logged positions) to the obstacles, moving ones
+  /// at flight time; 0 when the flight collided or left the bounds, which the sampled positions
+  /// may miss. Infinite in a world without obstacles.
+  double min_clearance_m = 0.0;
   std::size_t route_replans = 0;
   std::uint64_t sim_steps = 0;
   Path planned;                  ///< waypoint positions, one per planner step that moved
