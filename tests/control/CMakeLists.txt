@@ -17,3 +17,8 @@ endforeach()
 foreach(concept gain_tuning shipped_pid_gains)
   limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control_tuning)
 endforeach()
+
+# The fly and tune commands' output and bad-input contract, through the built executable.
+limbic_add_test(fly_outputs_test SOURCES ${PROJECT_SOURCE_DIR}/tests/apps/fly_outputs_test.cpp LIBS)
+target_compile_definitions(fly_outputs_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
+add_dependencies(fly_outputs_test limbic)
