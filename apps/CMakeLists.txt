@@ -8,6 +8,7 @@ add_executable(limbic
   cmd_tune.cpp
   codesign_flight.cpp
   plotting.cpp
+  cli_options.cpp
 )
 target_link_libraries(limbic PRIVATE
   limbic::geometry limbic::control limbic::control_tuning limbic::planning

@@ -35,7 +35,9 @@ void addPlannerParams(CompareConfig& config, const std::vector<std::string>& ass
     if (dot == std::string::npos || dot == 0 || dot + 1 == qualified_key.size()) {
       throw std::invalid_argument("--param expects planner.key=value, got '" + assignment + "'");
     }
-    config.planner_params[qualified_key.substr(0, dot)][qualified_key.substr(dot + 1)] = value;
+    const bool added =
+        config.planner_params[qualified_key.substr(0, dot)].emplace(qualified_key.substr(dot + 1), value).second;
+    if (!added) throw std::invalid_argument("--param: '" + qualified_key + "' given twice");
   }
 }
 
@@ -114,12 +116,15 @@ void addPlannerTimeLimits(CompareConfig& config, const std::vector<std::string>&
       throw std::invalid_argument("--time-limit-for expects planner=seconds, got '" +
                                   assignment + "'");
     }
-    config.planner_time_limits_s[planner] = limit_s;
+    if (!config.planner_time_limits_s.emplace(planner, limit_s).second) {
+      throw std::invalid_argument("--time-limit-for: planner '" + planner + "' given twice");
+    }
   }
 }
 
 int runCompare(const CompareOptions& options) {
   CompareConfig config = options.config;
+  config.jobs = jobsForThisMachine(config.jobs);
   addPlannerParams(config, options.params);
   addPlannerTimeLimits(config, options.time_limits);
   const CompareStudy study(config);  // every input check happens here, before any run
@@ -156,8 +161,7 @@ void addCompareCommand(CLI::App& root, int& exit_code) {
                   "Time limit of one planner, planner=seconds (repeatable), e.g. rrtstar=5");
   cmd->add_option("--goal-tolerance", config.goal_tolerance_m, "Goal tolerance, m")
       ->capture_default_str();
-  cmd->add_option("--seed", config.seed, "Seed of run 0; run r uses seed + r")
-      ->capture_default_str();
+  addSeedOption(cmd, config.seed, "Seed of run 0; run r uses seed + r");
   cmd->add_option("--jobs", config.jobs, "Worker threads")->capture_default_str();
   cmd->add_flag("--simplify", config.simplify, "Simplify paths of planners that can");
   cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();

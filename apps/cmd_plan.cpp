@@ -65,7 +65,12 @@ Query selectQuery(const World& world, const PlanOptions& options) {
 
 PlannerParams plannerParams(const PlanOptions& options) {
   PlannerParams params;
-  for (const std::string& assignment : options.params) params.insert(parseParamAssignment(assignment));
+  for (const std::string& assignment : options.params) {
+    const auto [key, value] = parseParamAssignment(assignment);
+    if (!params.emplace(key, value).second) {
+      throw std::invalid_argument("--param: '" + key + "' given twice");
+    }
+  }
   if (options.simplify) {
     if (!makePlanner(options.planner, params)->params().count(kSimplifyParam)) {
       throw std::invalid_argument("--simplify: planner " + options.planner +
@@ -86,22 +91,55 @@ void printSummary(const PlanSummary& s, const std::string& out_dir) {
             << "wrote " << out_dir << "/path.csv, " << out_dir << "/summary.json\n";
 }
 
-int runPlan(const PlanOptions& options) {
-  const std::shared_ptr<const World> world = World::load(options.world_file);
-  const Query query = selectQuery(*world, options);
-  const double radius_m =
-      options.radius_m.value_or(query.robot_radius_m.value_or(world->defaultRobotRadius()));
-  const PlannerParams params = plannerParams(options);
-  std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
-  prepareOutputDir(options.out_dir);
+double robotRadius(const World& world, const Query& query, const PlanOptions& options) {
+  if (!options.radius_m) return query.robot_radius_m.value_or(world.defaultRobotRadius());
+  if (const std::optional<std::string> why = robotRadiusDefect(*options.radius_m, world.bounds())) {
+    throw std::invalid_argument("--radius: " + *why);
+  }
+  return *options.radius_m;
+}
 
+/// The flag (or the flag that changed a world's query) a defective problem field came from.
+std::string sourceOf(ProblemField field, const Query& query, const PlanOptions& options) {
+  const bool custom = !options.start.empty();
+  switch (field) {
+    case ProblemField::kStart:
+      return custom ? "--start" : "--radius: start of query '" + query.name + "'";
+    case ProblemField::kGoal:
+      return custom ? "--goal" : "--radius: goal of query '" + query.name + "'";
+    case ProblemField::kGoalTolerance:
+      return "--goal-tolerance";
+    case ProblemField::kTimeLimit:
+      return "--time-limit";
+    case ProblemField::kChecker:
+      break;
+  }
+  throw std::logic_error("plan: the problem has no checker");
+}
+
+PlanningProblem makeProblem(const std::shared_ptr<const World>& world, const Query& query,
+                            const PlanOptions& options) {
   PlanningProblem problem;
-  problem.checker = std::make_shared<CollisionChecker>(world, RobotBody::sphere(radius_m));
+  problem.checker = std::make_shared<CollisionChecker>(
+      world, RobotBody::sphere(robotRadius(*world, query, options)));
   problem.start = query.start;
   problem.goal = query.goal;
   problem.goal_tolerance_m = options.goal_tolerance_m;
   problem.time_limit_s = options.time_limit_s;
   problem.seed = options.seed;
+  if (const std::optional<ProblemDefect> defect = problemDefect(problem)) {
+    throw std::invalid_argument(sourceOf(defect->field, query, options) + ": " + defect->what);
+  }
+  return problem;
+}
+
+int runPlan(const PlanOptions& options) {
+  const std::shared_ptr<const World> world = World::load(options.world_file);
+  const Query query = selectQuery(*world, options);
+  const PlanningProblem problem = makeProblem(world, query, options);
+  const PlannerParams params = plannerParams(options);
+  std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
+  prepareOutputDir(options.out_dir);
 
   PlanSummary summary{world->name(), query.name, planner->name(), planner->params(),
                       planner->solve(problem), {}};
@@ -135,7 +173,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--goal-tolerance", options->goal_tolerance_m, "Goal tolerance, m")
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Random seed")->capture_default_str();
+  addSeedOption(cmd, options->seed, "Random seed");
   cmd->add_option("--radius", options->radius_m, "Robot sphere radius, m (default: the world's)");
   cmd->add_flag("--simplify", options->simplify, "Simplify the path (OMPL planners)");
   cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();

@@ -10,7 +10,8 @@
 namespace limbic::app {
 namespace {
 
-int runRegress(const RegressOptions& options) {
+int runRegress(RegressOptions options) {
+  options.jobs = jobsForThisMachine(options.jobs);
   const RegressReport report = runRegression(options);
   for (const RegressCaseResult& c : report.cases) {
     const char* verdict = options.update ? "set" : c.passed ? "ok" : "FAIL";

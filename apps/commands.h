@@ -6,6 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <string>
+
 namespace limbic::app {
 
 inline constexpr int kExitOk = 0;
@@ -22,5 +25,11 @@ void addCompareCommand(CLI::App& root, int& exit_code);
 void addRegressCommand(CLI::App& root, int& exit_code);
 void addFlyCommand(CLI::App& root, int& exit_code);
 void addTuneCommand(CLI::App& root, int& exit_code);
+
+/// `--seed`: CLI11 reads "-1" into an unsigned seed as 2^64 - 1; a seed is never negative.
+CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& help);
+/// Worker threads for `--jobs`: more than the machine's cores only slows runs down and skews
+/// their timings, so a larger request is clamped with a note on stderr.
+int jobsForThisMachine(int requested);
 
 }  // namespace limbic::app

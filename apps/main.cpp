@@ -2,8 +2,26 @@
 // maps failures to the exit codes documented in apps/commands.h.
 #include <iostream>
 #include <stdexcept>
+#include <string>
 
 #include "apps/commands.h"
+
+namespace {
+
+/// CLI11 reports a misspelt subcommand as "A subcommand is required"; name it instead.
+void requireKnownCommand(const CLI::App& root, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string given = argv[1];
+  std::string known;
+  for (const CLI::App* command : root.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == given) return;
+    known += (known.empty() ? "" : ", ") + command->get_name();
+  }
+  throw CLI::ParseError("unknown command '" + given + "' (known: " + known + ")",
+                        CLI::ExitCodes::ExtrasError);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace limbic::app;
@@ -20,6 +38,7 @@ int main(int argc, char** argv) {
   addTuneCommand(root, exit_code);
 
   try {
+    requireKnownCommand(root, argc, argv);
     root.parse(argc, argv);
     return exit_code;
   } catch (const CLI::CallForHelp& e) {

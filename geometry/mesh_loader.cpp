@@ -5,11 +5,24 @@
 
 #include <assimp/Importer.hpp>
 #include <filesystem>
+#include <limits>
 
 namespace limbic {
 
+std::optional<std::string> notARegularFile(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (status.type() == std::filesystem::file_type::not_found) return "no such file";
+  if (error) return error.message();
+  if (std::filesystem::is_directory(status)) return "is a directory";
+  if (!std::filesystem::is_regular_file(status)) return "is not a regular file";
+  return std::nullopt;
+}
+
 TriangleMesh loadMeshFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw MeshLoadError("no such file '" + path + "'");
+  if (const std::optional<std::string> why = notARegularFile(path)) {
+    throw MeshLoadError("mesh '" + path + "': " + *why);
+  }
   Assimp::Importer importer;
   // Meshes are geometry only: drop points and lines so that only triangles remain.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -35,7 +48,11 @@ TriangleMesh loadMeshFile(const std::string& path) {
                                   offset + static_cast<int>(face.mIndices[2]));
     }
   }
-  if (mesh.empty()) throw MeshLoadError("mesh '" + path + "' has no triangles");
+  // Coordinates are checked against the world's range once scale and pose are applied.
+  if (const std::optional<std::string> why =
+          meshDefect(mesh, std::numeric_limits<double>::max())) {
+    throw MeshLoadError("mesh '" + path + "': " + *why);
+  }
   return mesh;
 }
 

@@ -2,6 +2,7 @@
 /// \file
 /// Mesh files (OBJ, STL, PLY, DAE, ... anything assimp reads) to a TriangleMesh.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -15,9 +16,15 @@ class MeshLoadError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Why `path` cannot be read as a file ("no such file", "is a directory", "is not a regular
+/// file"), or nullopt when it is a regular file.
+std::optional<std::string> notARegularFile(const std::string& path);
+
 /// Loads every triangle of every mesh in the file, with the file's node transforms applied
 /// (so a DAE scene graph comes out as one soup in the file's frame). Points and lines are
-/// dropped. Throws MeshLoadError if the file cannot be read or holds no triangle.
+/// dropped. Throws MeshLoadError if the file cannot be read, or if the mesh has a vertex that
+/// is not finite or no triangle of non-zero area (see meshDefect()): such a mesh is rejected
+/// whole, never loaded with holes.
 TriangleMesh loadMeshFile(const std::string& path);
 
 }  // namespace limbic

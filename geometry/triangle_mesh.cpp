@@ -1,8 +1,10 @@
 #include "geometry/triangle_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <utility>
 
 namespace limbic {
@@ -24,6 +26,52 @@ Eigen::AlignedBox3d TriangleMesh::boundingBox() const {
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& v : vertices) box.extend(v);
   return box;
+}
+
+namespace {
+
+std::string vertexText(const TriangleMesh& mesh, std::size_t i) {
+  std::ostringstream text;
+  const Eigen::Vector3d& v = mesh.vertices[i];
+  text << "vertex " << i << " (" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return text.str();
+}
+
+/// Zero area up to rounding: the cross product is negligible against the longer edge squared.
+bool hasZeroArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a;
+  const double scale = std::max(ab.squaredNorm(), ac.squaredNorm());
+  return ab.cross(ac).norm() <= 1e-12 * scale;
+}
+
+}  // namespace
+
+std::optional<std::string> meshDefect(const TriangleMesh& mesh, double max_abs_coordinate_m) {
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& v = mesh.vertices[i];
+    if (!v.allFinite()) return vertexText(mesh, i) + " is not finite";
+    if (v.cwiseAbs().maxCoeff() > max_abs_coordinate_m) {
+      std::ostringstream limit;
+      limit << max_abs_coordinate_m;
+      return vertexText(mesh, i) + " lies beyond the coordinate limit of +-" + limit.str() + " m";
+    }
+  }
+  const int vertex_count = static_cast<int>(mesh.vertices.size());
+  bool any_area = false;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
+    if ((tri.array() < 0).any() || (tri.array() >= vertex_count).any()) {
+      return "triangle " + std::to_string(t) + " refers to a vertex that does not exist";
+    }
+    any_area = any_area || !hasZeroArea(mesh.vertices[tri[0]], mesh.vertices[tri[1]],
+                                        mesh.vertices[tri[2]]);
+  }
+  if (mesh.triangles.empty()) return std::string("no triangles");
+  if (!any_area) {
+    return "all " + std::to_string(mesh.triangles.size()) +
+           " triangles have zero area (the mesh bounds nothing)";
+  }
+  return std::nullopt;
 }
 
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,

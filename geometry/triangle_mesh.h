@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct TriangleMesh {
   TriangleMesh transformed(const Eigen::Affine3d& transform) const;
   Eigen::AlignedBox3d boundingBox() const;
 };
+
+/// Why `mesh` cannot stand for an obstacle, or nullopt when it can: a vertex that is not
+/// finite or lies beyond ±max_abs_coordinate_m on an axis (FCL would fit NaN bounding volumes
+/// and the obstacle would vanish from every query), a triangle index out of range, or no
+/// triangle of non-zero area (a mesh that bounds nothing and would be invisible).
+std::optional<std::string> meshDefect(const TriangleMesh& mesh, double max_abs_coordinate_m);
 
 /// Point of triangle abc nearest to p (Ericson, Real-Time Collision Detection, sec. 5.1.5).
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <set>
 #include <sstream>
 
 #include "geometry/collision_checker.h"
@@ -67,20 +68,20 @@ class WorldParser {
     impl->source_path = path_;
     impl->name = root["name"] ? text(root["name"], "name")
                               : std::filesystem::path(path_).stem().string();
-    if (root["robot_radius"]) {
-      impl->default_robot_radius_m = positive(root["robot_radius"], "robot_radius");
-    }
     if (root["solvable"]) impl->solvable = boolean(root["solvable"], "solvable");
     impl->bounds = bounds(required(root, "bounds", ""), "bounds");
+    if (root["robot_radius"]) {
+      impl->default_robot_radius_m = robotRadius(root["robot_radius"], "robot_radius", impl->bounds);
+    }
     if (root["obstacles"]) parseStatic(root["obstacles"], *impl);
     if (root["moving_obstacles"]) parseMoving(root["moving_obstacles"], *impl);
-    impl->queries = queries(required(root, "queries", ""), "queries");
+    impl->queries = queries(required(root, "queries", ""), "queries", impl->bounds);
     return impl;
   }
 
   YAML::Node loadYaml() const {
-    if (!std::filesystem::is_regular_file(path_)) {
-      throw WorldError(path_ + ": cannot open world file");
+    if (const std::optional<std::string> why = notARegularFile(path_)) {
+      throw WorldError(path_ + ": cannot open world file: " + *why);
     }
     try {
       const YAML::Node root = YAML::LoadFile(path_);
@@ -110,11 +111,14 @@ class WorldParser {
   void expectKeys(const YAML::Node& node, const std::string& path,
                   std::initializer_list<const char*> allowed) const {
     expectMap(node, path);
+    std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
       const bool known = std::any_of(allowed.begin(), allowed.end(),
                                      [&key](const char* a) { return key == a; });
       if (!known) fail(child(path, key), "unknown key");
+      // yaml-cpp keeps both entries of a repeated key and lookups see only the first.
+      if (!seen.insert(key).second) fail(child(path, key), "key given twice");
     }
   }
 
@@ -129,6 +133,16 @@ class WorldParser {
     if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
       fail(path, "expected a number");
     }
+    if (std::abs(value) > kMaxWorldNumber) {
+      std::ostringstream limit;
+      limit << kMaxWorldNumber;
+      fail(path, node.Scalar() + " is beyond the limit of +-" + limit.str());
+    }
+    return value;
+  }
+  double robotRadius(const YAML::Node& node, const std::string& path, const Bounds& b) const {
+    const double value = number(node, path);
+    if (const std::optional<std::string> why = robotRadiusDefect(value, b)) fail(path, *why);
     return value;
   }
   double positive(const YAML::Node& node, const std::string& path) const {
@@ -185,10 +199,15 @@ class WorldParser {
     if (kind == "mesh") {
       expectKeys(params, shape_path, {"file", "scale"});
       spec.kind = ShapeKind::kMesh;
-      spec.mesh = meshFile(required(params, "file", shape_path), child(shape_path, "file"));
+      const std::string file_path = child(shape_path, "file");
+      spec.mesh = meshFile(required(params, "file", shape_path), file_path);
       if (params["scale"]) {
-        const Eigen::Vector3d s = scale(params["scale"], child(shape_path, "scale"));
+        const std::string scale_path = child(shape_path, "scale");
+        const Eigen::Vector3d s = scale(params["scale"], scale_path);
         spec.mesh = spec.mesh.transformed(Eigen::Affine3d(s.asDiagonal()));
+        requireUsableMesh(spec.mesh, scale_path, "after scaling");
+      } else {
+        requireUsableMesh(spec.mesh, file_path, "in the file's frame");
       }
     } else if (kind == "box") {
       expectKeys(params, shape_path, {"size"});
@@ -223,6 +242,14 @@ class WorldParser {
     }
   }
 
+  /// A mesh that scale or placement made non-finite, out of range or flat is no obstacle.
+  void requireUsableMesh(const TriangleMesh& mesh, const std::string& path,
+                         const char* stage) const {
+    if (const std::optional<std::string> why = meshDefect(mesh, kMaxWorldNumber)) {
+      fail(path, std::string(stage) + ", " + *why);
+    }
+  }
+
   Eigen::Matrix3d rotation(const YAML::Node& entry, const std::string& path) const {
     if (!entry["rotation_rpy_deg"]) return Eigen::Matrix3d::Identity();
     return rotationFromRpyDeg(vector3(entry["rotation_rpy_deg"], child(path, "rotation_rpy_deg")));
@@ -250,6 +277,7 @@ class WorldParser {
       info.shape = spec.kind;
       if (spec.kind == ShapeKind::kMesh) {
         const TriangleMesh placed = spec.mesh.transformed(Eigen::Affine3d(pose));
+        requireUsableMesh(placed, path, "after position and rotation");
         info.triangles = placed.triangles.size();
         info.world_aabb = placed.boundingBox();
         meshes.push_back(placed);
@@ -333,7 +361,8 @@ class WorldParser {
          "unknown motion '" + type + "' (expected back_and_forth, circle or waypoint_loop)");
   }
 
-  std::vector<Query> queries(const YAML::Node& list, const std::string& path) const {
+  std::vector<Query> queries(const YAML::Node& list, const std::string& path,
+                             const Bounds& b) const {
     expectSequence(list, path);
     if (list.size() == 0) fail(path, "needs at least one query");
     std::vector<Query> out;
@@ -349,7 +378,7 @@ class WorldParser {
       q.start = vector3(required(entry, "start", query_path), child(query_path, "start"));
       q.goal = vector3(required(entry, "goal", query_path), child(query_path, "goal"));
       if (entry["robot_radius"]) {
-        q.robot_radius_m = positive(entry["robot_radius"], child(query_path, "robot_radius"));
+        q.robot_radius_m = robotRadius(entry["robot_radius"], child(query_path, "robot_radius"), b);
       }
       out.push_back(std::move(q));
     }
@@ -386,6 +415,20 @@ void validateQueries(const std::shared_ptr<const World>& world) {
 
 }  // namespace
 
+std::optional<std::string> robotRadiusDefect(double radius_m, const Bounds& bounds) {
+  if (!(radius_m > 0.0) || !std::isfinite(radius_m)) {
+    return "robot radius must be > 0 and finite, got " + std::to_string(radius_m);
+  }
+  const double largest_m = bounds.extent().maxCoeff();
+  if (radius_m >= largest_m) {
+    std::ostringstream why;
+    why << "robot radius " << radius_m << " m is not below the world's largest extent "
+        << largest_m << " m";
+    return why.str();
+  }
+  return std::nullopt;
+}
+
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 World::~World() = default;
 
@@ -412,15 +455,28 @@ const Query& World::query(const std::string& name) const {
   throw WorldError(impl_->source_path + ": queries: no query named '" + name + "'");
 }
 
+namespace {
+
+void requireFiniteTime(double t_s, const char* where) {
+  if (!std::isfinite(t_s)) {
+    throw std::invalid_argument(std::string(where) + ": time must be finite, got " +
+                                std::to_string(t_s));
+  }
+}
+
+}  // namespace
+
 Eigen::Isometry3d World::movingObstaclePose(std::size_t index, double t_s) const {
   if (index >= impl_->moving.size()) {
     throw std::out_of_range("World::movingObstaclePose: no moving obstacle " +
                             std::to_string(index));
   }
+  requireFiniteTime(t_s, "World::movingObstaclePose");
   return impl_->moving[index].poseAt(t_s);
 }
 
 std::vector<Eigen::Vector3d> World::obstacleTriangles(double t_s) const {
+  requireFiniteTime(t_s, "World::obstacleTriangles");
   std::vector<Eigen::Vector3d> corners;
   const auto add = [&corners](const TriangleMesh& mesh, const Eigen::Isometry3d& pose) {
     for (const Eigen::Vector3i& t : mesh.triangles) {

@@ -13,6 +13,12 @@
 
 namespace limbic {
 
+/// Every number in a world file (coordinates, sizes, speeds, periods, angles, scales) and every
+/// placed mesh vertex lies within ±kMaxWorldNumber: beyond it squared distances and swept
+/// volumes overflow or lose their precision, and a query could call a path through an
+/// obstacle free. Documented in worlds/README.md ("Ranges").
+inline constexpr double kMaxWorldNumber = 1e6;
+
 /// Axis-aligned box; invariant: min <= max component-wise.
 struct Bounds {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();
@@ -23,6 +29,10 @@ struct Bounds {
   }
   Eigen::Vector3d extent() const { return max - min; }
 };
+
+/// Why radius_m cannot be the radius of a robot in a world of these bounds, or nullopt: it must
+/// be finite, > 0 and below the bounds' largest extent (a larger robot touches everything).
+std::optional<std::string> robotRadiusDefect(double radius_m, const Bounds& bounds);
 
 /// A named start/goal pair; robot_radius_m is the query's own robot size when the file gives one.
 struct Query {
@@ -75,10 +85,12 @@ class World {
   const std::vector<ObstacleInfo>& movingObstacles() const;
   std::size_t triangleCount() const;
   /// Pose of moving obstacle `index` at time t_s (seconds since the world's t = 0).
-  /// Throws std::out_of_range for an index >= movingObstacles().size().
+  /// Throws std::out_of_range for an index >= movingObstacles().size() and
+  /// std::invalid_argument for a time that is not finite.
   Eigen::Isometry3d movingObstaclePose(std::size_t index, double t_s) const;
   /// Every obstacle triangle in the world frame at time t_s, three corners per triangle
-  /// (primitives tessellated), for plots and exports.
+  /// (primitives tessellated), for plots and exports. Throws std::invalid_argument for a time
+  /// that is not finite.
   std::vector<Eigen::Vector3d> obstacleTriangles(double t_s = 0.0) const;
 
   struct Impl;

@@ -2,6 +2,7 @@
 # OMPL is a private detail: no public header of this module includes it.
 add_library(limbic_planning
   # --- planner family: one source per planner, one registry line each ---
+  planner.cpp
   planner_registry.cpp
   ompl_planner.cpp
   ompl_checker.cpp

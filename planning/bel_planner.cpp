@@ -87,11 +87,38 @@ Eigen::Vector3d potentialField(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   return field;
 }
 
+namespace {
+
+/// Throws naming the parameter (as --param knows it) unless lo <= value <= hi, or
+/// lo < value <= hi when the lower bound is exclusive.
+void requireInRange(const char* name, double value, double lo, bool lo_inclusive, double hi) {
+  const bool above_lo = lo_inclusive ? value >= lo : value > lo;
+  if (above_lo && value <= hi) return;
+  throw std::invalid_argument(std::string("bel planner: parameter '") + name + "' = " +
+                              formatParam(value) + " is out of range " +
+                              (lo_inclusive ? "[" : "(") + formatParam(lo) + ", " +
+                              formatParam(hi) + "]");
+}
+
+void requireUsableOptions(const BelPlannerOptions& o) {
+  constexpr double kLength = kMaxWorldNumber;
+  requireInRange("step", o.step_m, 0.0, false, kLength);
+  requireInRange("max_step", o.max_step_m, 0.0, false, kLength);
+  requireInRange("lookahead", o.lookahead_m, 0.0, false, kLength);
+  requireInRange("influence_distance", o.gains.influence_distance_m, 0.0, false, kLength);
+  requireInRange("attractive_gain", o.gains.attractive_gain, 0.0, true, kLength);
+  requireInRange("repulsive_gain", o.gains.repulsive_gain, 0.0, true, kLength);
+  requireInRange("cell_size", o.grid.cell_size_m, 0.0, true, kLength);  // 0: from the radius
+  // Below 1 the weighted A* heuristic only slows the search down; above, it trades length.
+  requireInRange("heuristic_weight", o.grid.heuristic_weight, 1.0, true, 100.0);
+  requireInRange("stall_iterations", static_cast<double>(o.stall_iterations), 1.0, true, 1e9);
+  requireInRange("max_iterations", static_cast<double>(o.max_iterations), 1.0, true, 1e9);
+}
+
+}  // namespace
+
 BelPlanner::BelPlanner(BelPlannerOptions options) : options_(options) {
-  if (!(options_.step_m > 0.0) || !(options_.max_step_m > 0.0) || !(options_.lookahead_m > 0.0))
-    throw std::invalid_argument("bel planner: step, max_step and lookahead must be positive");
-  if (options_.stall_iterations == 0)
-    throw std::invalid_argument("bel planner: stall_iterations must be at least 1");
+  requireUsableOptions(options_);
   requireTheorem8(options_.gains);
 }
 
@@ -111,8 +138,6 @@ class OfflineSearch {
         path_{problem.start} {}
 
   PlanResult run() {
-    if (!checkedPointFree(problem_.start) || !checkedPointFree(problem_.goal))
-      return finish(PlannerStatus::kInvalidInput, {});
     if (checkedSegmentFree(problem_.start, problem_.goal))
       return finishPath();  // the straight line is free: nothing can be shorter
     for (; iteration_ < options_.max_iterations; ++iteration_) {
@@ -234,10 +259,6 @@ class OfflineSearch {
     scope.max_range_m = std::max(options_.gains.influence_distance_m, options_.max_step_m);
     return scope;
   }
-  bool checkedPointFree(const Eigen::Vector3d& p) {
-    ++checks_;
-    return checker_.pointFree(p);
-  }
   bool checkedSegmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     ++checks_;
     return checker_.segmentFree(a, b);
@@ -263,7 +284,7 @@ class OfflineSearch {
 
 }  // namespace
 
-PlanResult BelPlanner::solve(const PlanningProblem& problem) {
+PlanResult BelPlanner::solveValid(const PlanningProblem& problem) {
   return OfflineSearch(options_, problem).run();
 }
 

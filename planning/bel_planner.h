@@ -97,11 +97,12 @@ class BelPlanner final : public Planner {
 
   std::string name() const override { return "bel"; }
   PlannerParams params() const override;
-  PlanResult solve(const PlanningProblem& problem) override;
 
   const BelPlannerOptions& options() const { return options_; }
 
  private:
+  PlanResult solveValid(const PlanningProblem& problem) override;
+
   BelPlannerOptions options_;
 };
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -38,16 +39,6 @@ void checkConfig(const CompareConfig& config) {
   }
   if (config.jobs < 1) {
     throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(config.jobs));
-  }
-  const auto check_limit = [](const std::string& flag, double limit_s) {
-    if (!(limit_s > 0.0) || !std::isfinite(limit_s)) {
-      throw std::invalid_argument(flag + " must be positive and finite, got " +
-                                  formatDouble(limit_s));
-    }
-  };
-  check_limit("--time-limit", config.time_limit_s);
-  for (const auto& [planner, limit_s] : config.planner_time_limits_s) {
-    check_limit("--time-limit-for " + planner, limit_s);
   }
   const std::set<std::string> unique(config.planners.begin(), config.planners.end());
   if (unique.size() != config.planners.size()) {
@@ -86,6 +77,22 @@ double robotRadius(const World& world, const Query& query) {
 double timeLimit(const CompareConfig& config, const std::string& planner) {
   const auto it = config.planner_time_limits_s.find(planner);
   return it == config.planner_time_limits_s.end() ? config.time_limit_s : it->second;
+}
+
+/// Time limits and the goal tolerance are checked by the planners' own contract
+/// (problemDefect), reported under the flag that set them.
+void requireWellPosed(const CompareCase& c, const CompareConfig& config,
+                      const std::string& world_file) {
+  const std::optional<ProblemDefect> defect = problemDefect(c.problem);
+  if (!defect) return;
+  std::string source = world_file + ": query '" + c.query + "': " + toString(defect->field);
+  if (defect->field == ProblemField::kTimeLimit) {
+    source = config.planner_time_limits_s.count(c.planner) ? "--time-limit-for " + c.planner
+                                                           : std::string("--time-limit");
+  } else if (defect->field == ProblemField::kGoalTolerance) {
+    source = "--goal-tolerance";
+  }
+  throw std::invalid_argument(source + ": " + defect->what);
 }
 
 std::string sanitize(std::string name) {
@@ -227,6 +234,7 @@ CompareStudy::CompareStudy(CompareConfig config) : config_(std::move(config)) {
         c.problem.goal = query.goal;
         c.problem.goal_tolerance_m = config_.goal_tolerance_m;
         c.problem.time_limit_s = timeLimit(config_, c.planner);
+        requireWellPosed(c, config_, file);
         cases_.push_back(std::move(c));
       }
     }

@@ -1,6 +1,7 @@
 #include "planning/ompl_planner.h"
 
 #include "planning/ompl_checker.h"
+#include "planning/planner_params.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -20,6 +21,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 
@@ -117,6 +120,49 @@ ob::SpaceInformationPtr makeSpaceInformation(const Bounds& bounds) {
   return std::make_shared<ob::SpaceInformation>(space);
 }
 
+/// Ranges OMPL's setters take without complaint but the planners cannot work with (a negative
+/// range, a goal bias above 1). Values that are not numbers are left to OMPL's parser.
+struct NumericRange {
+  double min, max;
+  bool min_inclusive;
+};
+
+const std::map<std::string, NumericRange>& omplParamRanges() {
+  static const std::map<std::string, NumericRange> ranges = {
+      {"range", {0.0, kMaxWorldNumber, true}},  // 0: OMPL picks it at setup
+      {"goal_bias", {0.0, 1.0, true}},
+      {"rewire_factor", {0.0, kMaxWorldNumber, false}},
+      {"prune_threshold", {0.0, 1.0, true}},
+      {"max_nearest_neighbors", {1.0, kMaxWorldNumber, true}},
+      {"number_sampling_attempts", {1.0, kMaxWorldNumber, true}},
+      {"ordering_batch_size", {1.0, kMaxWorldNumber, true}},
+  };
+  return ranges;
+}
+
+/// Throws when `value` reads as a number that is not finite (OMPL's lexical cast accepts "nan")
+/// or lies outside the parameter's range.
+void requireOmplParamInRange(const std::string& planner, const std::string& key,
+                             const std::string& value) {
+  char* end = nullptr;
+  const double number = std::strtod(value.c_str(), &end);
+  if (value.empty() || end != value.c_str() + value.size()) return;
+  const auto range = omplParamRanges().find(key);
+  const bool in_range =
+      range == omplParamRanges().end() ||
+      ((range->second.min_inclusive ? number >= range->second.min : number > range->second.min) &&
+       number <= range->second.max);
+  if (!std::isfinite(number) || !in_range) {
+    std::string allowed = " (must be finite)";
+    if (range != omplParamRanges().end()) {
+      allowed = std::string(" (allowed: ") + (range->second.min_inclusive ? "[" : "(") +
+                formatParam(range->second.min) + ", " + formatParam(range->second.max) + "])";
+    }
+    throw std::invalid_argument("planner " + planner + ": parameter '" + key + "' = '" + value +
+                                "' is out of range" + allowed);
+  }
+}
+
 /// Hands every override to OMPL's ParamSet; throws naming the first one it refuses.
 void applyOmplParams(ob::Planner& planner, const PlannerParams& params) {
   for (const auto& [key, value] : params) {
@@ -124,6 +170,7 @@ void applyOmplParams(ob::Planner& planner, const PlannerParams& params) {
       throw std::invalid_argument("planner " + planner.getName() + ": unknown parameter '" +
                                   key + "'");
     }
+    requireOmplParamInRange(planner.getName(), key, value);
     bool accepted = false;
     try {
       accepted = planner.params().setParam(key, value);
@@ -186,28 +233,6 @@ Path toPath(const og::PathGeometric& geometric) {
   return path;
 }
 
-bool endpointsValid(const PlanningProblem& problem, QueryTally& tally) {
-  const CollisionChecker& checker = *problem.checker;
-  const auto free = [&](const Eigen::Vector3d& p) {
-    ++tally.point_checks;
-    return checker.pointFree(p);
-  };
-  const Bounds& bounds = checker.world().bounds();
-  return bounds.contains(problem.start) && bounds.contains(problem.goal) &&
-         free(problem.start) && free(problem.goal);
-}
-
-void checkProblem(const PlanningProblem& problem) {
-  if (!problem.checker) throw std::invalid_argument("planning problem without a checker");
-  if (!(problem.time_limit_s > 0.0) || !std::isfinite(problem.time_limit_s)) {
-    throw std::invalid_argument("time limit must be positive and finite, got " +
-                                std::to_string(problem.time_limit_s) + " s");
-  }
-  if (!(problem.goal_tolerance_m >= 0.0)) {
-    throw std::invalid_argument("goal tolerance must be non-negative");
-  }
-}
-
 }  // namespace
 
 OmplPlanner::OmplPlanner(std::string name, OmplAlgorithm algorithm, const PlannerParams& params)
@@ -234,20 +259,13 @@ OmplPlanner::OmplPlanner(std::string name, OmplAlgorithm algorithm, const Planne
   effective_params_[kIterationLimitParam] = std::to_string(iteration_limit_);
 }
 
-PlanResult OmplPlanner::solve(const PlanningProblem& problem) {
-  checkProblem(problem);
+PlanResult OmplPlanner::solveValid(const PlanningProblem& problem) {
   const auto started = std::chrono::steady_clock::now();
   const auto elapsed_s = [&started] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   PlanResult result;
   QueryTally tally;
-  if (!endpointsValid(problem, tally)) {
-    result.status = PlannerStatus::kInvalidInput;
-    result.stats.collision_checks = tally.total();
-    result.stats.planning_time_s = elapsed_s();
-    return result;
-  }
 
   const CollisionChecker& checker = *problem.checker;
   SeedSequence seeds(problem.seed);

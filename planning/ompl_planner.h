@@ -46,11 +46,10 @@ class OmplPlanner final : public Planner {
   /// Every parameter the OMPL planner declares plus limbic's, with the values in effect
   /// ("0" for OMPL's range means "chosen by OMPL at setup").
   PlannerParams params() const override { return effective_params_; }
-  /// Throws std::invalid_argument for a problem without checker or with a time limit that is
-  /// not positive and finite.
-  PlanResult solve(const PlanningProblem& problem) override;
 
  private:
+  PlanResult solveValid(const PlanningProblem& problem) override;
+
   std::string name_;
   OmplAlgorithm algorithm_;
   PlannerParams ompl_params_;  ///< overrides handed to OMPL's ParamSet at every solve

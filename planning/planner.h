@@ -8,6 +8,8 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,7 +26,9 @@ enum class PlannerStatus {
   kApproximateSolution,  ///< best effort that stops short of the goal; never a success
   kTimeout,              ///< time or iteration budget spent; any path is partial
   kInfeasible,           ///< the planner proved (to its resolution) that no path exists
-  kInvalidInput,         ///< start or goal outside the bounds or in collision
+  /// OMPL called the start or goal invalid. Problems are validated before any planner runs
+  /// (problemDefect()), so this means OMPL and the checker disagree.
+  kInvalidInput,
 };
 
 std::string toString(PlannerStatus status);
@@ -38,6 +42,36 @@ struct PlanningProblem {
   double goal_tolerance_m = 0.05;
   double time_limit_s = 5.0;
   std::uint64_t seed = 1;
+};
+
+/// Longest time limit a problem may set: a day-long plan is already far outside any use, and
+/// deadlines much later than this overflow std::chrono's clocks.
+inline constexpr double kMaxTimeLimit_s = 86400.0;
+
+/// The field of a PlanningProblem that makes it unsolvable as posed.
+enum class ProblemField { kChecker, kStart, kGoal, kGoalTolerance, kTimeLimit };
+std::string toString(ProblemField field);
+
+struct ProblemDefect {
+  ProblemField field;
+  std::string what;  ///< e.g. "(1, 2, 3) is outside the world's bounds ..."
+};
+
+/// The one validation every planner's solve goes through: a checker is set; start and goal
+/// are finite, inside the bounds and free for the checker's body; the goal tolerance is finite,
+/// >= 0 and below the world's largest extent; the time limit is finite, > 0 and at most
+/// kMaxTimeLimit_s. nullopt when the problem is well posed.
+std::optional<ProblemDefect> problemDefect(const PlanningProblem& problem);
+
+/// Thrown by Planner::solve for a problem problemDefect() refuses; callers that know where a
+/// field came from (a command-line flag, a world file) name that source with defect().
+class InvalidProblem : public std::invalid_argument {
+ public:
+  explicit InvalidProblem(ProblemDefect defect);
+  const ProblemDefect& defect() const { return defect_; }
+
+ private:
+  ProblemDefect defect_;
 };
 
 struct PlannerStats {
@@ -62,8 +96,13 @@ class Planner {
   virtual std::string name() const = 0;
   /// Parameters in effect, by name, as they would be given back to the registry.
   virtual PlannerParams params() const = 0;
-  /// Solves one problem. Deterministic for a given problem.seed.
-  virtual PlanResult solve(const PlanningProblem& problem) = 0;
+  /// Validates the problem (throws InvalidProblem, see problemDefect()) and solves it.
+  /// Deterministic for a given problem.seed.
+  PlanResult solve(const PlanningProblem& problem);
+
+ private:
+  /// Solves a problem that passed problemDefect().
+  virtual PlanResult solveValid(const PlanningProblem& problem) = 0;
 };
 
 /// Makes planners by name. Each planner family registers its names in one place

@@ -7,10 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "planning/compare.h"
+#include "planning/planner.h"
 
 namespace limbic {
 namespace {
@@ -23,11 +26,31 @@ constexpr double kDefaultLengthTolerance = 0.25;
 /// The fine check samples four times as densely as CollisionChecker::segmentFree must.
 constexpr double kFineSamplesPerRadius = 8.0;
 
+/// nlohmann's parser keeps the last of two equal keys; a golden file means one of them.
+class DuplicateKeyGuard {
+ public:
+  explicit DuplicateKeyGuard(std::string where) : where_(std::move(where)) {}
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys_.emplace_back();
+    if (event == json::parse_event_t::object_end) keys_.pop_back();
+    if (event == json::parse_event_t::key && !keys_.back().insert(parsed.get<std::string>()).second) {
+      throw std::invalid_argument(where_ + ": key '" + parsed.get<std::string>() +
+                                  "' given twice");
+    }
+    return true;
+  }
+
+ private:
+  std::string where_;
+  std::vector<std::set<std::string>> keys_;
+};
+
 json readJson(const fs::path& file) {
+  if (fs::is_directory(file)) throw std::invalid_argument(file.string() + ": is a directory");
   std::ifstream in(file);
   if (!in) throw std::invalid_argument("cannot read " + file.string());
   try {
-    return json::parse(in);
+    return json::parse(in, DuplicateKeyGuard(file.string()));
   } catch (const json::exception& e) {
     throw std::invalid_argument(file.string() + ": not valid JSON (" + e.what() + ")");
   }
@@ -68,8 +91,19 @@ CompareConfig studyConfig(const json& golden, const fs::path& file) {
                             .lexically_normal()
                             .string()};
   config.runs = field<int>(golden, "runs", where);
+  if (config.runs < 1) {
+    throw std::invalid_argument(where + ": field 'runs' must be at least 1, got " +
+                                std::to_string(config.runs));
+  }
+  if (!field<json>(golden, "seed", where).is_number_unsigned()) {
+    throw std::invalid_argument(where + ": field 'seed' must be an integer >= 0");
+  }
   config.seed = field<std::uint64_t>(golden, "seed", where);
   config.time_limit_s = field<double>(golden, "time_limit_s", where);
+  if (!(config.time_limit_s > 0.0) || config.time_limit_s > kMaxTimeLimit_s) {
+    throw std::invalid_argument(where + ": field 'time_limit_s' must be > 0 and at most " +
+                                std::to_string(kMaxTimeLimit_s) + " s");
+  }
   const json planners = field<json>(golden, "planners", where);
   if (!planners.is_object() || planners.empty()) {
     throw std::invalid_argument(where + ": field 'planners' must map planner names to params");
@@ -131,13 +165,54 @@ std::string judge(const RegressCaseResult& r, double min_success_rate,
   return {};
 }
 
+void requireFraction(const json& c, const char* key, double lo, double hi,
+                     const std::string& where) {
+  if (!c.contains(key)) return;
+  const double value = field<double>(c, key, where);
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream why;
+    why << where << ": field '" << key << "' must lie in [" << lo << ", " << hi << "], got "
+        << value;
+    throw std::invalid_argument(why.str());
+  }
+}
+
+/// Every stored case is read before any planning, so a typo costs no run.
+void requireValidCases(const json& cases, const std::string& file) {
+  if (!cases.is_array()) throw std::invalid_argument(file + ": field 'cases' must be a list");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string where = file + ": cases[" + std::to_string(i) + "]";
+    const json& c = cases[i];
+    field<std::string>(c, "query", where);
+    field<std::string>(c, "planner", where);
+    requireFraction(c, "min_success_rate", 0.0, 1.0, where);
+    requireFraction(c, "length_tolerance", 0.0, 10.0, where);
+    const double length_m = field<double>(c, "median_length_m", where);
+    if (!(length_m > 0.0) || !std::isfinite(length_m)) {
+      throw std::invalid_argument(where + ": field 'median_length_m' must be a length > 0");
+    }
+  }
+}
+
+/// The study of one golden file; its input errors are reported under the file's name.
+CompareResults runStudy(const CompareConfig& config, const fs::path& file) {
+  std::optional<CompareStudy> study;
+  try {
+    study.emplace(config);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(file.string() + ": " + e.what());
+  }
+  return study->run();
+}
+
 /// Runs one golden file; with `update`, rewrites its cases from the measurement.
 std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool update) {
   json golden = readJson(file);
   CompareConfig config = studyConfig(golden, file);
   config.jobs = jobs;
-  const CompareResults results = CompareStudy(config).run();
   const json cases = optionalField<json>(golden, "cases", json::array(), file.string());
+  requireValidCases(cases, file.string());
+  const CompareResults results = runStudy(config, file);
   json updated_cases = json::array();
   std::map<double, std::shared_ptr<const CollisionChecker>> fine_checkers;
 

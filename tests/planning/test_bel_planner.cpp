@@ -84,7 +84,7 @@ TEST(BelPlanner, SamePathForSameProblem) {
   EXPECT_EQ(a.path, b.path);
 }
 
-TEST(BelPlanner, StartInCollisionIsInvalidInput) {
+TEST(BelPlanner, StartInCollisionIsRefusedNamingTheStart) {
   const auto world = loadWorld("window");
   PlanningProblem problem = problemFor(world, world->queries().front());
   // Walk from the start towards the goal until a point is not free: that is inside the wall.
@@ -93,7 +93,12 @@ TEST(BelPlanner, StartInCollisionIsInvalidInput) {
     blocked = problem.start + s * (problem.goal - problem.start);
   ASSERT_FALSE(problem.checker->pointFree(blocked));
   problem.start = blocked;
-  EXPECT_EQ(BelPlanner().solve(problem).status, PlannerStatus::kInvalidInput);
+  try {
+    BelPlanner().solve(problem);
+    FAIL() << "a start in collision was planned from";
+  } catch (const InvalidProblem& e) {
+    EXPECT_EQ(e.defect().field, ProblemField::kStart);
+  }
 }
 
 TEST(BelPlanner, PlainPotentialFieldWouldStallInTheBugTrap) {

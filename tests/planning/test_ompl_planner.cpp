@@ -85,14 +85,17 @@ TEST(OmplPlanner, SimplificationShortensAndKeepsThePathValid) {
   EXPECT_FALSE(problem.checker->validatePath(simplified.path).has_value());
 }
 
-TEST(OmplPlanner, GoalInsideAnObstacleIsInvalidInput) {
+TEST(OmplPlanner, GoalInsideAnObstacleIsRefusedNamingTheGoal) {
   const auto world = loadWorld("window");
   PlanningProblem problem = problemFor(world);
   problem.goal = world->staticObstacles().front().world_aabb.center();
   ASSERT_FALSE(problem.checker->pointFree(problem.goal));
-  const PlanResult result = makePlanner("rrtconnect")->solve(problem);
-  EXPECT_EQ(result.status, PlannerStatus::kInvalidInput);
-  EXPECT_TRUE(result.path.empty());
+  try {
+    makePlanner("rrtconnect")->solve(problem);
+    FAIL() << "a goal inside an obstacle was planned to";
+  } catch (const InvalidProblem& e) {
+    EXPECT_EQ(e.defect().field, ProblemField::kGoal);
+  }
 }
 
 TEST(OmplPlanner, UnreachableGoalIsNeverASuccess) {

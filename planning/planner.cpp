@@ -1,0 +1,97 @@
+#include "planning/planner.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace limbic {
+namespace {
+
+std::string pointText(const Eigen::Vector3d& p) {
+  std::ostringstream text;
+  text << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return text.str();
+}
+
+std::optional<std::string> endpointDefect(const CollisionChecker& checker,
+                                          const Eigen::Vector3d& p) {
+  if (!p.allFinite()) return pointText(p) + " is not finite";
+  const Bounds& bounds = checker.world().bounds();
+  if (!bounds.contains(p)) {
+    return pointText(p) + " is outside the world's bounds " + pointText(bounds.min) + " .. " +
+           pointText(bounds.max);
+  }
+  if (!checker.pointFree(p)) {
+    std::ostringstream what;
+    what << pointText(p) << " is in collision for robot radius " << checker.body().radius_m
+         << " m (clearance " << checker.clearance(p).distance_m << " m)";
+    return what.str();
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> goalToleranceDefect(double tolerance_m, const Bounds& bounds) {
+  const double largest_m = bounds.extent().maxCoeff();
+  if (std::isfinite(tolerance_m) && tolerance_m >= 0.0 && tolerance_m < largest_m) {
+    return std::nullopt;
+  }
+  std::ostringstream what;
+  what << "must be finite, >= 0 and below the world's largest extent " << largest_m
+       << " m, got " << tolerance_m;
+  return what.str();
+}
+
+std::optional<std::string> timeLimitDefect(double limit_s) {
+  if (std::isfinite(limit_s) && limit_s > 0.0 && limit_s <= kMaxTimeLimit_s) return std::nullopt;
+  std::ostringstream what;
+  what << "must be finite, > 0 and at most " << kMaxTimeLimit_s << " s, got " << limit_s;
+  return what.str();
+}
+
+}  // namespace
+
+std::string toString(ProblemField field) {
+  switch (field) {
+    case ProblemField::kChecker:
+      return "checker";
+    case ProblemField::kStart:
+      return "start";
+    case ProblemField::kGoal:
+      return "goal";
+    case ProblemField::kGoalTolerance:
+      return "goal tolerance";
+    case ProblemField::kTimeLimit:
+      return "time limit";
+  }
+  return "unknown field";
+}
+
+std::optional<ProblemDefect> problemDefect(const PlanningProblem& problem) {
+  if (!problem.checker) return ProblemDefect{ProblemField::kChecker, "no collision checker"};
+  const CollisionChecker& checker = *problem.checker;
+  if (auto why = timeLimitDefect(problem.time_limit_s)) {
+    return ProblemDefect{ProblemField::kTimeLimit, *why};
+  }
+  if (auto why = goalToleranceDefect(problem.goal_tolerance_m, checker.world().bounds())) {
+    return ProblemDefect{ProblemField::kGoalTolerance, *why};
+  }
+  if (auto why = endpointDefect(checker, problem.start)) {
+    return ProblemDefect{ProblemField::kStart, *why};
+  }
+  if (auto why = endpointDefect(checker, problem.goal)) {
+    return ProblemDefect{ProblemField::kGoal, *why};
+  }
+  return std::nullopt;
+}
+
+InvalidProblem::InvalidProblem(ProblemDefect defect)
+    : std::invalid_argument(toString(defect.field) + ": " + defect.what),
+      defect_(std::move(defect)) {}
+
+PlanResult Planner::solve(const PlanningProblem& problem) {
+  if (std::optional<ProblemDefect> defect = problemDefect(problem)) {
+    throw InvalidProblem(std::move(*defect));
+  }
+  return solveValid(problem);
+}
+
+}  // namespace limbic
