@@ -1,5 +1,6 @@
 // `limbic world FILE`: loads a world and prints what it holds and how its queries stand.
 #include <Eigen/Core>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -163,6 +164,9 @@ void addWorldCommand(CLI::App& root, int& exit_code) {
                   "Also write every obstacle triangle (world frame) to this CSV, for plots");
   cmd->add_option("--time", *time_s, "Time at which moving obstacles are exported, s");
   cmd->callback([file, json, triangles_csv, time_s, &exit_code] {
+    if (!std::isfinite(*time_s)) {
+      throw std::invalid_argument("--time: must be a finite number of seconds");
+    }
     const std::shared_ptr<const World> world = World::load(*file);
     if (!triangles_csv->empty()) writeTrianglesCsv(*world, *time_s, *triangles_csv);
     const std::vector<QueryStatus> queries = queryStatuses(world);

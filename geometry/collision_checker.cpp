@@ -110,21 +110,30 @@ struct CollisionChecker::BodyModel {
 
 namespace {
 
-/// Calls visit(solid, pose) for every obstacle the scope sees at time_s, in a fixed order:
-/// merged static meshes, static primitives, moving obstacles. Stops when visit returns true.
+/// Calls visit(solid, pose) for every obstacle the scope sees at time_s that may reach into
+/// `region` (world frame), in a fixed order: merged static meshes, the static primitives whose
+/// boxes meet the region, moving obstacles. Stops when visit returns true.
 template <typename Visit>
-bool anyObstacle(const World::Impl& world, const QueryScope& scope, double time_s, Visit visit) {
+bool anyObstacleNear(const World::Impl& world, const QueryScope& scope, double time_s,
+                     const Eigen::AlignedBox3d& region, Visit visit) {
   if (world.static_meshes && visit(*world.static_meshes, Eigen::Isometry3d::Identity())) {
     return true;
   }
-  for (const PlacedSolid& s : world.static_primitives) {
-    if (visit(s.geometry, s.pose)) return true;
-  }
+  const bool primitive_hit = world.static_primitive_index.anyIntersecting(region, [&](int i) {
+    const PlacedSolid& s = world.static_primitives[i];
+    return visit(s.geometry, s.pose);
+  });
+  if (primitive_hit) return true;
   if (!scope.include_moving) return false;
   for (const MovingSolid& m : world.moving) {
     if (visit(m.geometry, m.poseAt(time_s))) return true;
   }
   return false;
+}
+
+Eigen::AlignedBox3d boxAround(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double reach) {
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(reach);
+  return Eigen::AlignedBox3d(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin);
 }
 
 }  // namespace
@@ -142,10 +151,11 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const World> world, RobotBody
 
 bool CollisionChecker::collides(const Eigen::Vector3d& p, const QueryScope& scope,
                                 double time_s) const {
-  return anyObstacle(world_->impl(), scope, time_s,
-                     [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
-                       return model_->collides(solid, pose, p);
-                     });
+  return anyObstacleNear(world_->impl(), scope, time_s,
+                         boxAround(p, p, model_->bounding_radius_m),
+                         [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+                           return model_->collides(solid, pose, p);
+                         });
 }
 
 bool CollisionChecker::pointFree(const Eigen::Vector3d& p, const QueryScope& scope) const {
@@ -163,16 +173,28 @@ ClearanceResult CollisionChecker::nearest(const Eigen::Vector3d& p, const QueryS
                                           double time_s) const {
   ClearanceResult best;
   best.distance_m = scope.max_range_m;
-  anyObstacle(world_->impl(), scope, time_s,
-              [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
-                // An obstacle whose box is farther than the best so far cannot be nearer.
-                const double box_gap_m = solid.localBox().exteriorDistance(pose.inverse() * p) -
-                                         model_->bounding_radius_m;
-                if (box_gap_m > best.distance_m) return false;
-                const ClearanceResult c = model_->clearance(solid, pose, p);
-                if (c.distance_m <= best.distance_m) best = c;
-                return false;
-              });
+  const auto consider = [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+    // An obstacle whose box is farther than the best so far cannot be nearer.
+    const double box_gap_m =
+        solid.localBox().exteriorDistance(pose.inverse() * p) - model_->bounding_radius_m;
+    if (box_gap_m > best.distance_m) return;
+    const ClearanceResult c = model_->clearance(solid, pose, p);
+    if (c.distance_m <= best.distance_m) best = c;
+  };
+  const World::Impl& world = world_->impl();
+  if (world.static_meshes) consider(*world.static_meshes, Eigen::Isometry3d::Identity());
+  world.static_primitive_index.minimum(
+      [&](const Eigen::AlignedBox3d& box) {
+        const double gap_m = box.exteriorDistance(p) - model_->bounding_radius_m;
+        return gap_m > best.distance_m ? std::numeric_limits<double>::infinity() : gap_m;
+      },
+      [&](int i) {
+        consider(world.static_primitives[i].geometry, world.static_primitives[i].pose);
+        return best.distance_m;
+      });
+  if (scope.include_moving) {
+    for (const MovingSolid& m : world.moving) consider(m.geometry, m.poseAt(time_s));
+  }
   return best;
 }
 
@@ -180,10 +202,11 @@ double CollisionChecker::segmentResolution() const { return 0.5 * body_.bounding
 
 bool CollisionChecker::sweptCollides(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                      const QueryScope& scope) const {
-  return anyObstacle(world_->impl(), scope, scope.time_s,
-                     [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
-                       return model_->sweptCollides(solid, pose, a, b);
-                     });
+  return anyObstacleNear(world_->impl(), scope, scope.time_s,
+                         boxAround(a, b, model_->bounding_radius_m + BodyModel::kSweepMargin_m),
+                         [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
+                           return model_->sweptCollides(solid, pose, a, b);
+                         });
 }
 
 bool CollisionChecker::sweepIsExact(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

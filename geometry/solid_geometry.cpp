@@ -133,7 +133,16 @@ SolidGeometry SolidGeometry::fromMeshes(const std::vector<TriangleMesh>& meshes)
   }
   if (solid.parts_.empty()) throw std::invalid_argument("SolidGeometry: no triangles");
   solid.local_box_ = solid.triangles_.boundingBox();
+  solid.buildIndices();
   return solid;
+}
+
+void SolidGeometry::buildIndices() {
+  std::vector<Eigen::AlignedBox3d> part_boxes, closed_boxes;
+  for (const Part& part : parts_) part_boxes.push_back(part.box);
+  for (const ClosedSolid& closed : closed_parts_) closed_boxes.push_back(closed.boundingBox());
+  part_index_ = BoxIndex(std::move(part_boxes));
+  closed_index_ = BoxIndex(std::move(closed_boxes));
 }
 
 SolidGeometry SolidGeometry::fromPrimitive(const Primitive& primitive) {
@@ -142,6 +151,7 @@ SolidGeometry SolidGeometry::fromPrimitive(const Primitive& primitive) {
   solid.local_box_ = primitive.localBox();
   solid.triangles_ = primitive.tessellate();
   solid.parts_.push_back({makeShape(primitive), TriangleMesh{}, solid.local_box_});
+  solid.buildIndices();
   return solid;
 }
 
@@ -149,20 +159,24 @@ bool SolidGeometry::contains(const Eigen::Vector3d& p) const {
   if (!local_box_.contains(p)) return false;
   Eigen::Vector3d unused;
   if (primitive_) return primitive_->signedDistance(p, unused) < 0.0;
-  return insideClosedSolids(closed_parts_, p);
+  // Winding over the closed parts whose boxes hold p (see insideClosedSolids()).
+  int winding = 0;
+  closed_index_.anyIntersecting(Eigen::AlignedBox3d(p, p), [&](int i) {
+    if (closed_parts_[i].contains(p)) winding += closed_parts_[i].orientation();
+    return false;
+  });
+  return winding > 0;
 }
 
 bool SolidGeometry::surfaceTouches(const fcl::CollisionGeometryd& body,
                                    const fcl::Transform3d& body_tf, const Eigen::Isometry3d& pose,
                                    const Eigen::AlignedBox3d& body_box_local) const {
-  for (const Part& part : parts_) {
-    if (!part.box.intersects(body_box_local)) continue;
+  return part_index_.anyIntersecting(body_box_local, [&](int i) {
     fcl::CollisionRequestd request;  // one contact is enough
     fcl::CollisionResultd result;
-    fcl::collide(&body, body_tf, part.fcl.get(), pose, request, result);
-    if (result.isCollision()) return true;
-  }
-  return false;
+    fcl::collide(&body, body_tf, parts_[i].fcl.get(), pose, request, result);
+    return result.isCollision();
+  });
 }
 
 std::optional<double> SolidGeometry::surfaceDistance(const fcl::CollisionGeometryd& body,
@@ -170,16 +184,19 @@ std::optional<double> SolidGeometry::surfaceDistance(const fcl::CollisionGeometr
                                                      const Eigen::Isometry3d& pose,
                                                      const Eigen::Vector3d& p_local,
                                                      double bounding_radius_m) const {
-  double best_m = std::numeric_limits<double>::infinity();
-  for (const Part& part : parts_) {
-    // The body reaches at most bounding_radius_m from its centre: a farther box cannot win.
-    if (part.box.exteriorDistance(p_local) - bounding_radius_m >= best_m) continue;
-    fcl::DistanceRequestd request;
-    fcl::DistanceResultd result;
-    const double d = fcl::distance(&body, body_tf, part.fcl.get(), pose, request, result);
-    if (d <= 0.0) return std::nullopt;
-    best_m = std::min(best_m, d);
-  }
+  bool touching = false;
+  const double best_m = part_index_.minimum(
+      // The body reaches at most bounding_radius_m from its centre: a farther box cannot win.
+      [&](const Eigen::AlignedBox3d& box) { return box.exteriorDistance(p_local) - bounding_radius_m; },
+      [&](int i) {
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        const double d = fcl::distance(&body, body_tf, parts_[i].fcl.get(), pose, request, result);
+        touching = touching || d <= 0.0;
+        // Touching ends the search: nothing is nearer than contact.
+        return touching ? -std::numeric_limits<double>::infinity() : d;
+      });
+  if (touching) return std::nullopt;
   return best_m;
 }
 
@@ -219,30 +236,26 @@ SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
     surface.signed_distance_m = primitive_->signedDistance(p, surface.point);
     return surface;
   }
-  // Seed with the part whose box is nearest, then visit only parts whose box could beat it.
-  std::size_t seed = 0;
-  double seed_gap_m = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < parts_.size(); ++i) {
-    const double gap_m = parts_[i].box.exteriorDistance(p);
-    if (gap_m < seed_gap_m) {
-      seed_gap_m = gap_m;
-      seed = i;
-    }
-  }
+  bool on_surface = false;
   double best_m = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k <= parts_.size(); ++k) {
-    const std::size_t i = k == 0 ? seed : k - 1;
-    if (k > 0 && (i == seed || parts_[i].box.exteriorDistance(p) >= best_m)) continue;
-    const std::optional<Eigen::Vector3d> nearest = nearestOnPart(parts_[i], p, probe);
-    if (!nearest) {
-      surface.point = p;
-      return surface;  // on the surface: distance 0
-    }
-    const double d = (p - *nearest).norm();
-    if (d < best_m) {
-      best_m = d;
-      surface.point = *nearest;
-    }
+  part_index_.minimum(
+      [&](const Eigen::AlignedBox3d& box) { return box.exteriorDistance(p); },
+      [&](int i) {
+        const std::optional<Eigen::Vector3d> nearest = nearestOnPart(parts_[i], p, probe);
+        if (!nearest) {
+          on_surface = true;
+          return -std::numeric_limits<double>::infinity();  // distance 0: nothing is nearer
+        }
+        const double d = (p - *nearest).norm();
+        if (d < best_m) {
+          best_m = d;
+          surface.point = *nearest;
+        }
+        return d;
+      });
+  if (on_surface) {
+    surface.point = p;
+    return surface;
   }
   surface.signed_distance_m = contains(p) ? -best_m : best_m;
   return surface;

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/box_index.h"
 #include "geometry/triangle_mesh.h"
 #include "geometry/world.h"
 
@@ -38,8 +39,9 @@ struct SurfacePoint {
 
 /// Geometry of one obstacle (or of all static meshes merged) in its own frame.
 /// A mesh is held as one FCL BVH (fcl::BVHModel<fcl::OBBRSSd>) per edge-connected part, each
-/// with its box, so that a query near one tree of a forest runs FCL on that tree only; a
-/// primitive is one part holding the matching fcl shape. Invariant: parts_ is never empty.
+/// with its box in a BoxIndex, so that a query near one tree of a forest runs FCL on that tree
+/// only and never looks at the others; a primitive is one part holding the matching fcl shape.
+/// Invariant: parts_ is never empty and part_index_ indexes exactly parts_.
 class SolidGeometry {
  public:
   /// Meshes already in the solid's frame (pose and scale applied by the caller). Each mesh's
@@ -89,9 +91,14 @@ class SolidGeometry {
   std::optional<Eigen::Vector3d> nearestOnPart(const Part& part, const Eigen::Vector3d& p,
                                                const fcl::CollisionGeometryd& probe) const;
 
+  /// Builds part_index_ and closed_index_ once parts_ and closed_parts_ are complete.
+  void buildIndices();
+
   std::vector<Part> parts_;
+  BoxIndex part_index_;
   std::optional<Primitive> primitive_;
   std::vector<ClosedSolid> closed_parts_;
+  BoxIndex closed_index_;
   TriangleMesh triangles_;
   Eigen::AlignedBox3d local_box_;
 };

@@ -290,6 +290,11 @@ class WorldParser {
       impl.static_info.push_back(std::move(info));
     }
     if (!meshes.empty()) impl.static_meshes = SolidGeometry::fromMeshes(meshes);
+    std::vector<Eigen::AlignedBox3d> primitive_boxes;
+    for (const PlacedSolid& solid : impl.static_primitives) {
+      primitive_boxes.push_back(transformedBox(solid.geometry.localBox(), solid.pose));
+    }
+    impl.static_primitive_index = BoxIndex(std::move(primitive_boxes));
   }
 
   void parseMoving(const YAML::Node& list, World::Impl& impl) const {

@@ -50,6 +50,9 @@ struct World::Impl {
   /// one BVH-vs-body call; empty when the world has no static mesh.
   std::optional<SolidGeometry> static_meshes;
   std::vector<PlacedSolid> static_primitives;
+  /// World-frame boxes of static_primitives, by the same index: queries open only the
+  /// primitives near them, however many the world has.
+  BoxIndex static_primitive_index;
   std::vector<MovingSolid> moving;
 };
 
