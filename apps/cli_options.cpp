@@ -1,4 +1,8 @@
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -6,6 +10,25 @@
 #include "apps/commands.h"
 
 namespace limbic::app {
+
+std::shared_ptr<const World> loadWorld(const std::string& path) {
+  if (!isatty(STDERR_FILENO)) return World::load(path);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point started = Clock::now();
+  bool reported = false;
+  const auto seconds = [&started] {
+    return std::chrono::duration<double>(Clock::now() - started).count();
+  };
+  const LoadProgress progress = [&](const std::string& stage) {
+    if (seconds() < 1.0) return;
+    std::cerr << "limbic: " << path << ": " << stage << " (" << std::fixed
+              << std::setprecision(1) << seconds() << " s so far)\n";
+    reported = true;
+  };
+  std::shared_ptr<const World> world = World::load(path, progress);
+  if (reported) std::cerr << "limbic: " << path << ": loaded in " << seconds() << " s\n";
+  return world;
+}
 
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& help) {
   const CLI::Validator non_negative(

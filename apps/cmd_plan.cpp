@@ -134,7 +134,7 @@ PlanningProblem makeProblem(const std::shared_ptr<const World>& world, const Que
 }
 
 int runPlan(const PlanOptions& options) {
-  const std::shared_ptr<const World> world = World::load(options.world_file);
+  const std::shared_ptr<const World> world = loadWorld(options.world_file);
   const Query query = selectQuery(*world, options);
   const PlanningProblem problem = makeProblem(world, query, options);
   const PlannerParams params = plannerParams(options);

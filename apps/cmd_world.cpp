@@ -167,7 +167,7 @@ void addWorldCommand(CLI::App& root, int& exit_code) {
     if (!std::isfinite(*time_s)) {
       throw std::invalid_argument("--time: must be a finite number of seconds");
     }
-    const std::shared_ptr<const World> world = World::load(*file);
+    const std::shared_ptr<const World> world = loadWorld(*file);
     if (!triangles_csv->empty()) writeTrianglesCsv(*world, *time_s, *triangles_csv);
     const std::vector<QueryStatus> queries = queryStatuses(world);
     if (*json) {

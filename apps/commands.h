@@ -7,7 +7,10 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
+
+#include "geometry/world.h"
 
 namespace limbic::app {
 
@@ -25,6 +28,10 @@ void addCompareCommand(CLI::App& root, int& exit_code);
 void addRegressCommand(CLI::App& root, int& exit_code);
 void addFlyCommand(CLI::App& root, int& exit_code);
 void addTuneCommand(CLI::App& root, int& exit_code);
+
+/// World::load that, on a terminal, reports each stage of a load that has already taken more
+/// than a second (large meshes take long to read and to index).
+std::shared_ptr<const World> loadWorld(const std::string& path);
 
 /// `--seed`: CLI11 reads "-1" into an unsigned seed as 2^64 - 1; a seed is never negative.
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& help);

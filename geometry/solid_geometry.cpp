@@ -125,8 +125,9 @@ SolidGeometry SolidGeometry::fromMeshes(const std::vector<TriangleMesh>& meshes)
   SolidGeometry solid;
   for (const TriangleMesh& mesh : meshes) {
     solid.triangles_.append(mesh);
-    for (ClosedSolid& closed : closedSolids(mesh)) solid.closed_parts_.push_back(std::move(closed));
-    for (TriangleMesh& part : connectedParts(mesh)) {
+    std::vector<TriangleMesh> parts = connectedParts(mesh);
+    for (ClosedSolid& closed : closedSolids(parts)) solid.closed_parts_.push_back(std::move(closed));
+    for (TriangleMesh& part : parts) {
       const Eigen::AlignedBox3d box = part.boundingBox();
       solid.parts_.push_back({makeBvh(part), std::move(part), box});
     }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstdint>
+#include <functional>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 #include <utility>
 
 namespace limbic {
@@ -174,10 +176,20 @@ class DisjointSets {
   std::vector<int> parent_;
 };
 
+/// Hash of a position; -0.0 and 0.0 are one position (x + 0.0 maps -0.0 to 0.0).
+struct PositionHash {
+  std::size_t operator()(const std::array<double, 3>& p) const {
+    std::size_t h = 0;
+    for (const double c : p) h = h * 1000003u ^ std::hash<double>()(c + 0.0);
+    return h;
+  }
+};
+
 /// Vertex ids after welding equal positions, so that closedness does not depend on whether
 /// the file format (STL) or the loader shares vertices between faces.
 std::vector<int> weldedVertexIds(const std::vector<Eigen::Vector3d>& vertices) {
-  std::map<std::array<double, 3>, int> id_of_position;
+  std::unordered_map<std::array<double, 3>, int, PositionHash> id_of_position;
+  id_of_position.reserve(vertices.size());
   std::vector<int> ids;
   ids.reserve(vertices.size());
   for (const Eigen::Vector3d& v : vertices) {
@@ -197,34 +209,38 @@ std::vector<TriangleMesh> connectedParts(const TriangleMesh& mesh) {
     sets.unite(ids[t[0]], ids[t[1]]);
     sets.unite(ids[t[1]], ids[t[2]]);
   }
-  std::map<int, std::size_t> part_of_root;  // ordered: parts come out in a fixed order
+  // Parts come out in the order of their first triangle. A vertex lies in one part only, so
+  // one table maps mesh vertices to their index within that part.
+  std::unordered_map<int, std::size_t> part_of_root;
   std::vector<TriangleMesh> parts;
-  std::vector<std::map<int, int>> new_index;  // per part: mesh vertex -> part vertex
+  std::vector<int> index_in_part(mesh.vertices.size(), -1);
   for (const Eigen::Vector3i& t : mesh.triangles) {
     const auto inserted = part_of_root.emplace(sets.find(ids[t[0]]), parts.size());
-    if (inserted.second) {
-      parts.emplace_back();
-      new_index.emplace_back();
-    }
-    const std::size_t part = inserted.first->second;
+    if (inserted.second) parts.emplace_back();
+    TriangleMesh& part = parts[inserted.first->second];
     Eigen::Vector3i local;
     for (int k = 0; k < 3; ++k) {
-      const auto v = new_index[part].emplace(t[k], static_cast<int>(parts[part].vertices.size()));
-      if (v.second) parts[part].vertices.push_back(mesh.vertices[t[k]]);
-      local[k] = v.first->second;
+      int& index = index_in_part[t[k]];
+      if (index < 0) {
+        index = static_cast<int>(part.vertices.size());
+        part.vertices.push_back(mesh.vertices[t[k]]);
+      }
+      local[k] = index;
     }
-    parts[part].triangles.push_back(local);
+    part.triangles.push_back(local);
   }
   return parts;
 }
 
 bool isClosed(const TriangleMesh& mesh) {
   const std::vector<int> ids = weldedVertexIds(mesh.vertices);
-  std::map<std::pair<int, int>, int> uses;
+  std::unordered_map<std::uint64_t, int> uses;  // edge (low id, high id) -> triangles using it
+  uses.reserve(3 * mesh.triangles.size());
   for (const Eigen::Vector3i& t : mesh.triangles) {
     for (int k = 0; k < 3; ++k) {
-      const int a = ids[t[k]], b = ids[t[(k + 1) % 3]];
-      ++uses[{std::min(a, b), std::max(a, b)}];
+      const auto a = static_cast<std::uint32_t>(ids[t[k]]);
+      const auto b = static_cast<std::uint32_t>(ids[t[(k + 1) % 3]]);
+      ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
     }
   }
   for (const auto& [edge, count] : uses) {
@@ -234,8 +250,12 @@ bool isClosed(const TriangleMesh& mesh) {
 }
 
 std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
+  return closedSolids(connectedParts(mesh));
+}
+
+std::vector<ClosedSolid> closedSolids(const std::vector<TriangleMesh>& parts) {
   std::vector<ClosedSolid> solids;
-  for (const TriangleMesh& part : connectedParts(mesh)) {
+  for (const TriangleMesh& part : parts) {
     if (!isClosed(part)) continue;
     std::vector<std::array<Eigen::Vector3d, 3>> corners;
     for (const Eigen::Vector3i& t : part.triangles) {

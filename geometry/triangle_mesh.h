@@ -76,6 +76,8 @@ bool isClosed(const TriangleMesh& mesh);
 /// outward one is a cavity (a hollow shell); if the parts' volumes sum to a negative number
 /// the file is taken to be wound inside out and every orientation is flipped.
 std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh);
+/// As above for a mesh already split by connectedParts().
+std::vector<ClosedSolid> closedSolids(const std::vector<TriangleMesh>& parts);
 
 /// Generalised winding number of a mesh's closed parts: p is inside the solid when the
 /// orientations of the parts containing it sum to > 0 (overlapping bodies count once,

@@ -44,7 +44,8 @@ struct ShapeSpec {
 /// "<file>: <field path>: <what is wrong>".
 class WorldParser {
  public:
-  explicit WorldParser(std::string path) : path_(std::move(path)) {}
+  WorldParser(std::string path, const LoadProgress& progress)
+      : path_(std::move(path)), progress_(progress) {}
 
   std::unique_ptr<World::Impl> parse() {
     try {
@@ -235,6 +236,7 @@ class WorldParser {
   TriangleMesh meshFile(const YAML::Node& node, const std::string& path) const {
     const std::string relative = text(node, path);
     const std::filesystem::path file = std::filesystem::path(path_).parent_path() / relative;
+    report("reading mesh " + file.string());
     try {
       return loadMeshFile(file.string());
     } catch (const MeshLoadError& e) {
@@ -289,7 +291,12 @@ class WorldParser {
       impl.triangle_count += info.triangles;
       impl.static_info.push_back(std::move(info));
     }
-    if (!meshes.empty()) impl.static_meshes = SolidGeometry::fromMeshes(meshes);
+    if (!meshes.empty()) {
+      std::size_t triangles = 0;
+      for (const TriangleMesh& mesh : meshes) triangles += mesh.triangles.size();
+      report("building collision trees for " + std::to_string(triangles) + " triangles");
+      impl.static_meshes = SolidGeometry::fromMeshes(meshes);
+    }
     std::vector<Eigen::AlignedBox3d> primitive_boxes;
     for (const PlacedSolid& solid : impl.static_primitives) {
       primitive_boxes.push_back(transformedBox(solid.geometry.localBox(), solid.pose));
@@ -390,7 +397,12 @@ class WorldParser {
     return out;
   }
 
+  void report(const std::string& stage) const {
+    if (progress_) progress_(stage);
+  }
+
   std::string path_;
+  const LoadProgress& progress_;
 };
 
 /// Start and goal of every query must be inside the bounds and free for the query's robot at
@@ -437,8 +449,10 @@ std::optional<std::string> robotRadiusDefect(double radius_m, const Bounds& boun
 World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 World::~World() = default;
 
-std::shared_ptr<const World> World::load(const std::string& yaml_path) {
-  std::shared_ptr<const World> world(new World(WorldParser(yaml_path).parse()));
+std::shared_ptr<const World> World::load(const std::string& yaml_path,
+                                         const LoadProgress& progress) {
+  std::shared_ptr<const World> world(new World(WorldParser(yaml_path, progress).parse()));
+  if (progress) progress("checking " + std::to_string(world->queries().size()) + " queries");
   validateQueries(world);
   return world;
 }

@@ -5,6 +5,7 @@
 /// FCL and assimp stay behind this header (pimpl); nothing outside geometry/ includes them.
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -60,10 +61,15 @@ class WorldError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// Told the stage a world load enters ("reading mesh ...", "building collision trees ..."),
+/// so that an application can show progress on large worlds; the library itself never prints.
+using LoadProgress = std::function<void(const std::string& stage)>;
+
 class World {
  public:
   /// Loads a world file; mesh paths are relative to the file. Throws WorldError.
-  static std::shared_ptr<const World> load(const std::string& yaml_path);
+  static std::shared_ptr<const World> load(const std::string& yaml_path,
+                                           const LoadProgress& progress = {});
 
   ~World();
   World(const World&) = delete;
