@@ -124,8 +124,8 @@ class TuningResiduals {
     const double effort_scale = std::sqrt(options_.effort_weight) * scale;
     const double hover_thrust_n = nominal_.mass_kg * nominal_.gravity_mps2;
     for (int k = 0; k < steps; ++k) {
-      const bool flown = k < static_cast<int>(log.size()) && log[k].state.x.allFinite() &&
-                         log[k].desired_input.allFinite();
+      // The log ends where a diverged flight stopped; it holds only finite samples.
+      const bool flown = k < static_cast<int>(log.size());
       for (int axis = 0; axis < 3; ++axis) {
         const double error_m = flown ? log[k].reference.position_m[axis] - log[k].state.position()[axis]
                                      : kDivergedErrorM;
