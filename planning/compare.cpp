@@ -11,6 +11,7 @@
 #include <exception>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -210,8 +211,16 @@ CompareStudy::CompareStudy(CompareConfig config) : config_(std::move(config)) {
   for (const std::string& planner : config_.planners) {
     params.push_back(resolveParams(config_, planner));
   }
+  std::map<std::string, std::string> file_of_name;
   for (const std::string& file : config_.world_files) {
     std::shared_ptr<const World> world = World::load(file);
+    const auto named = file_of_name.emplace(world->name(), file);
+    if (!named.second) {
+      // Results, logs and plots are filed by world name: one would overwrite the other.
+      throw std::invalid_argument("worlds " + named.first->second + " and " + file +
+                                  " are both named '" + world->name() +
+                                  "' (give one a name: field)");
+    }
     if (world->queries().empty()) {
       throw std::invalid_argument("world " + file + " has no queries");
     }

@@ -18,3 +18,8 @@ add_test(NAME limbic_tune_unknown_scenario_exits_2
 add_test(NAME limbic_tune_bad_gains_file_exits_2
          COMMAND sh -c "\"$0\" tune --controller pid --scenario takeoff --init \"$1\"; test $? -eq 2"
                  $<TARGET_FILE:limbic> ${PROJECT_SOURCE_DIR}/tests/data/bad_world_unknown_motion.yaml)
+
+# The bad-input contract of every command: exit 2, one stderr line naming the culprit, no output.
+limbic_add_test(bad_input_matrix_test SOURCES bad_input_matrix_test.cpp LIBS)
+target_compile_definitions(bad_input_matrix_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
+add_dependencies(bad_input_matrix_test limbic)
