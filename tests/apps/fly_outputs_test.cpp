@@ -1,8 +1,8 @@
 // `limbic fly` and `limbic tune` through the command line: a diverging flight exits 3 with one
-// stderr line per diverged flight and leaves no "nan" or "inf" in any file it writes; bad flags
-// and files exit 2 with one line naming them and write nothing to --out.
+// stderr line per diverged flight and leaves no "nan" or "inf" in any file it writes; --out
+// paths that cannot be created exit 2 and write nothing (other bad inputs:
+// bad_input_matrix_test.cpp).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,46 +12,24 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
+
+namespace limbic {
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kSource = LIMBIC_SOURCE_DIR;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::vector<std::string> stderr_lines;
-};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("limbic_fly_outputs_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string quoted(const std::string& arg) {
-  std::string text = "'";
-  for (char c : arg) text += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return text + "'";
-}
+using testing::CommandRun;
+using testing::readFile;
 
 CommandRun limbic(const std::vector<std::string>& args) {
-  const fs::path err = fs::temp_directory_path() / "limbic_fly_outputs_stderr.txt";
-  std::string command = quoted(LIMBIC_EXECUTABLE);
-  for (const std::string& arg : args) command += " " + quoted(arg);
-  command += " > /dev/null 2> " + quoted(err.string());
-  const int status = std::system(command.c_str());
-  CommandRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::istringstream lines(readFile(err));
-  for (std::string line; std::getline(lines, line);) run.stderr_lines.push_back(line);
-  return run;
+  return testing::runLimbic(args, testing::freshScratch("fly_outputs_streams"));
 }
+
+/// An empty folder of this process for `name`.
+fs::path scratch(const std::string& name) { return testing::freshScratch("fly_outputs_" + name); }
 
 /// OS4 with almost no roll inertia: every flight that rolls diverges.
 std::string featherlightParams() {
@@ -130,63 +108,8 @@ TEST(FlyOutputs, DivergingCoDesignFlightsSayWhenAndWriteOnlyFiniteNumbers) {
   EXPECT_EQ(countLinesContaining(run.stderr_lines, "diverged at t = "), 2);
 }
 
-struct BadInput {
-  std::vector<std::string> args;  ///< after the command and before --out
-  std::string names;              ///< what the one stderr line must name
-};
-
-std::vector<BadInput> badInputs() {
-  const std::string pid = kSource + "/control/config/pid_gains.yaml";
-  const std::string takeoff[] = {"fly", "--scenario", "takeoff", "--controller", "pid", "--no-plots"};
-  const auto fly = [&takeoff](std::vector<std::string> extra) {
-    std::vector<std::string> args(std::begin(takeoff), std::end(takeoff));
-    args.insert(args.end(), extra.begin(), extra.end());
-    return args;
-  };
-  return {
-      {{"fly", "--scenario", "takeoff", "--controller", "bel,,pid", "--no-plots"}, "--controller"},
-      {{"fly", "--scenario", "takeoff", "--controller", "pid,pid", "--no-plots"}, "--controller"},
-      {{"fly", "--scenario", "takeoff", "--controller", "lqr", "--no-plots"}, "--controller"},
-      {fly({"--seed", "-1"}), "--seed"},
-      {fly({"--seed", "18446744073709551616"}), "--seed"},
-      {fly({"--physics-rate", "nan"}), "--physics-rate"},
-      {fly({"--physics-rate", "1e308"}), "--physics-rate"},
-      {fly({"--control-rate", "0"}), "--control-rate"},
-      {fly({"--control-rate", "-inf"}), "--control-rate"},
-      {fly({"--physics-rate", "150"}), "--physics-rate"},
-      {fly({"--gains", "/dev/null"}), "/dev/null"},
-      {fly({"--gains", fs::temp_directory_path().string()}), "is a directory"},
-      {fly({"--gains", pid, "--gains", pid}), "--gains"},
-      {fly({"--params", fs::temp_directory_path().string()}), "is a directory"},
-      {fly({"--query", "diagonal"}), "--query"},
-      {{"fly", "--scenario", "hover", "--controller", "pid"}, "--scenario"},
-      {{"tune", "--controller", "pid", "--scenario", "takeoff,,square"}, "--scenario"},
-      {{"tune", "--controller", "pid", "--scenario", "takeoff", "--fix", "altitude.ki,altitude.ki"}, "--fix"},
-      {{"tune", "--controller", "pid", "--scenario", "takeoff", "--effort-weight", "inf"}, "--effort-weight"},
-      {{"tune", "--controller", "pid", "--scenario", "takeoff", "--relative-step", "1e308"}, "--relative-step"},
-      {{"tune", "--controller", "pid", "--scenario", "takeoff", "--max-iterations", "0"}, "--max-iterations"},
-      {{"tune", "--controller", "lqr", "--scenario", "takeoff"}, "--controller"},
-  };
-}
-
-TEST(FlyOutputs, BadInputsExit2WithOneLineNamingThemAndWriteNothing) {
-  for (const BadInput& bad : badInputs()) {
-    const fs::path out = scratch("bad_input");
-    std::vector<std::string> args = bad.args;
-    const bool tune = args.front() == "tune";
-    args.insert(args.end(), {"--out", (tune ? out / "gains.yaml" : out).string()});
-    std::string shown;
-    for (const std::string& arg : bad.args) shown += arg + " ";
-    const CommandRun run = limbic(args);
-    EXPECT_EQ(run.exit_code, 2) << shown;
-    ASSERT_EQ(run.stderr_lines.size(), 1u) << shown;
-    EXPECT_NE(run.stderr_lines.front().find(bad.names), std::string::npos) << shown << "→ " << run.stderr_lines.front();
-    EXPECT_FALSE(fs::exists(out)) << shown;
-  }
-}
-
 TEST(FlyOutputs, AnOutPathThatCannotBeCreatedIsBadInput) {
-  const fs::path file = scratch("out_is_a_file");
+  const fs::path file = scratch("out_is_a_file") / "file";
   std::ofstream(file) << "not a folder\n";
   for (const fs::path& out : {file, file / "below", fs::path("/proc/limbic_fly_outputs")}) {
     const CommandRun run = limbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string(), "--no-plots"});
@@ -200,3 +123,4 @@ TEST(FlyOutputs, AnOutPathThatCannotBeCreatedIsBadInput) {
 }
 
 }  // namespace
+}  // namespace limbic
