@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include "geometry/world.h"
+
 namespace limbic::testing {
 
 /// A fresh directory per test (and per process, so that parallel runs from several build
@@ -43,6 +45,33 @@ class TempWorldDir {
 
  private:
   std::filesystem::path dir_;
+};
+
+/// Loads world files written into a TempWorldDir and checks the WorldError they raise.
+class WorldLoadTest : public ::testing::Test {
+ protected:
+  /// Loads `yaml` from a temp file and returns the WorldError message ("" if it loaded).
+  std::string loadError(const std::string& yaml) {
+    file_ = dir_.write("world.yaml", yaml);
+    try {
+      World::load(file_);
+    } catch (const WorldError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  /// The load fails with one line naming the file, the field and what is wrong.
+  void expectError(const std::string& yaml, const std::string& field, const std::string& what) {
+    const std::string message = loadError(yaml);
+    ASSERT_FALSE(message.empty()) << "loaded without error:\n" << yaml;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_NE(message.find(file_), std::string::npos) << message;
+    EXPECT_NE(message.find(field), std::string::npos) << message;
+    EXPECT_NE(message.find(what), std::string::npos) << message;
+  }
+
+  TempWorldDir dir_;
+  std::string file_;
 };
 
 inline std::string shippedWorld(const std::string& name) {

@@ -12,30 +12,7 @@ queries:
   - {name: q, start: [1, 1, 1], goal: [9, 9, 1]}
 )";
 
-class WorldErrors : public ::testing::Test {
- protected:
-  /// Loads `yaml` from a temp file and returns the WorldError message ("" if it loaded).
-  std::string loadError(const std::string& yaml) {
-    file_ = dir_.write("bad.yaml", yaml);
-    try {
-      World::load(file_);
-    } catch (const WorldError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  void expectError(const std::string& yaml, const std::string& field, const std::string& what) {
-    const std::string message = loadError(yaml);
-    ASSERT_FALSE(message.empty()) << "loaded without error:\n" << yaml;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find(file_), std::string::npos) << message;
-    EXPECT_NE(message.find(field), std::string::npos) << message;
-    EXPECT_NE(message.find(what), std::string::npos) << message;
-  }
-
-  testing::TempWorldDir dir_;
-  std::string file_;
-};
+class WorldErrors : public testing::WorldLoadTest {};
 
 const std::string kBounds = "bounds: {min: [0, 0, 0], max: [10, 10, 5]}\n";
 

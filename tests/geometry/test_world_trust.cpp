@@ -26,31 +26,11 @@ std::string wallObj(const std::string& first_vertex = "4.9 0 0") {
          "f 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
 }
 
-class WorldTrust : public ::testing::Test {
+class WorldTrust : public testing::WorldLoadTest {
  protected:
-  std::string loadError(const std::string& yaml) {
-    file_ = dir_.write("world.yaml", yaml);
-    try {
-      World::load(file_);
-    } catch (const WorldError& e) {
-      return e.what();
-    }
-    return "";
-  }
-  void expectRefused(const std::string& yaml, const std::string& field, const std::string& what) {
-    const std::string message = loadError(yaml);
-    ASSERT_FALSE(message.empty()) << "loaded:\n" << yaml;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find(file_), std::string::npos) << message;
-    EXPECT_NE(message.find(field), std::string::npos) << message;
-    EXPECT_NE(message.find(what), std::string::npos) << message;
-  }
   std::string wallWorld(const std::string& mesh_fields = "file: wall.obj") const {
     return kBounds + "obstacles:\n  - mesh: {" + mesh_fields + "}\n" + kQueries;
   }
-
-  testing::TempWorldDir dir_;
-  std::string file_;
 };
 
 TEST_F(WorldTrust, TheIntactWallBlocksTheStraightLine) {
@@ -64,68 +44,68 @@ TEST_F(WorldTrust, TheIntactWallBlocksTheStraightLine) {
 TEST_F(WorldTrust, NonFiniteVertexIsRefusedNamingTheVertex) {
   for (const char* bad : {"nan 0 0", "inf 0 0", "4.9 -inf 0", "1e39 0 0"}) {
     dir_.write("wall.obj", wallObj(bad));
-    expectRefused(wallWorld(), "obstacles[0].mesh.file", "is not finite");
+    expectError(wallWorld(), "obstacles[0].mesh.file", "is not finite");
     EXPECT_NE(loadError(wallWorld()).find("vertex"), std::string::npos) << bad;
   }
 }
 
 TEST_F(WorldTrust, VertexBeyondTheCoordinateRangeIsRefused) {
   dir_.write("wall.obj", wallObj("4.9 0 2e6"));
-  expectRefused(wallWorld(), "obstacles[0].mesh.file", "coordinate limit");
+  expectError(wallWorld(), "obstacles[0].mesh.file", "coordinate limit");
 }
 
 TEST_F(WorldTrust, ScaleThatOverflowsOrFlattensTheMeshIsRefused) {
   dir_.write("wall.obj", wallObj());
-  expectRefused(wallWorld("file: wall.obj, scale: 1e200"), "obstacles[0].mesh.scale", "limit");
-  expectRefused(wallWorld("file: wall.obj, scale: 3e5"), "obstacles[0].mesh.scale",
+  expectError(wallWorld("file: wall.obj, scale: 1e200"), "obstacles[0].mesh.scale", "limit");
+  expectError(wallWorld("file: wall.obj, scale: 3e5"), "obstacles[0].mesh.scale",
                 "coordinate limit");
-  expectRefused(wallWorld("file: wall.obj, scale: 1e-300"), "obstacles[0].mesh.scale",
+  expectError(wallWorld("file: wall.obj, scale: 1e-300"), "obstacles[0].mesh.scale",
                 "zero area");
 }
 
 TEST_F(WorldTrust, PlacementBeyondTheRangeIsRefused) {
   dir_.write("wall.obj", wallObj());
-  expectRefused(kBounds + "obstacles:\n  - mesh: {file: wall.obj, scale: 1e5}\n"
+  expectError(kBounds + "obstacles:\n  - mesh: {file: wall.obj, scale: 1e5}\n"
                           "    position: [9e5, 0, 0]\n" + kQueries,
                 "obstacles[0]", "coordinate limit");
 }
 
 TEST_F(WorldTrust, MeshOfOnlyZeroAreaTrianglesIsRefused) {
   dir_.write("flat.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\nf 3 2 1\n");
-  expectRefused(kBounds + "obstacles:\n  - mesh: {file: flat.obj}\n" + kQueries,
+  expectError(kBounds + "obstacles:\n  - mesh: {file: flat.obj}\n" + kQueries,
                 "obstacles[0].mesh.file", "zero area");
 }
 
 TEST_F(WorldTrust, DirectoryOrDeviceGivenAsAMeshIsNamedAsSuch) {
-  expectRefused(kBounds + "obstacles:\n  - mesh: {file: /dev/null}\n" + kQueries,
+  expectError(kBounds + "obstacles:\n  - mesh: {file: /dev/null}\n" + kQueries,
                 "obstacles[0].mesh.file", "not a regular file");
   dir_.write("sub/keep.txt", "");
-  expectRefused(kBounds + "obstacles:\n  - mesh: {file: sub}\n" + kQueries,
+  expectError(kBounds + "obstacles:\n  - mesh: {file: sub}\n" + kQueries,
                 "obstacles[0].mesh.file", "is a directory");
 }
 
 TEST_F(WorldTrust, HugeBoundsAreRefused) {
-  expectRefused("bounds: {min: [-1e300, 0, 0], max: [1e300, 10, 5]}\n" + kQueries,
+  expectError("bounds: {min: [-1e300, 0, 0], max: [1e300, 10, 5]}\n" + kQueries,
                 "bounds.min[0]", "limit");
 }
 
 TEST_F(WorldTrust, RobotRadiusMustBeBelowTheWorldsSize) {
-  expectRefused(kBounds + "robot_radius: 1e308\n" + kQueries, "robot_radius", "limit");
-  expectRefused(kBounds + "robot_radius: 10\n" + kQueries, "robot_radius", "largest extent");
-  expectRefused(kBounds + "queries:\n  - {name: q, start: [1, 5, 1], goal: [9, 5, 1], "
+  expectError(kBounds + "robot_radius: 1e308\n" + kQueries, "robot_radius", "limit");
+  expectError(kBounds + "robot_radius: 10\n" + kQueries, "robot_radius", "largest extent");
+  expectError(kBounds + "queries:\n  - {name: q, start: [1, 5, 1], goal: [9, 5, 1], "
                           "robot_radius: 50}\n",
                 "queries[0].robot_radius", "largest extent");
 }
 
 TEST_F(WorldTrust, RepeatedKeyIsRefused) {
-  expectRefused(kBounds + "robot_radius: 0.2\nrobot_radius: 0.3\n" + kQueries, "robot_radius",
+  expectError(kBounds + "robot_radius: 0.2\nrobot_radius: 0.3\n" + kQueries, "robot_radius",
                 "given twice");
-  expectRefused("bounds: {min: [0, 0, 0], max: [10, 10, 5], max: [20, 20, 5]}\n" + kQueries,
+  expectError("bounds: {min: [0, 0, 0], max: [10, 10, 5], max: [20, 20, 5]}\n" + kQueries,
                 "bounds.max", "given twice");
 }
 
 TEST_F(WorldTrust, HugeMotionSpeedIsRefused) {
-  expectRefused(kBounds + "moving_obstacles:\n  - sphere: {radius: 0.5}\n"
+  expectError(kBounds + "moving_obstacles:\n  - sphere: {radius: 0.5}\n"
                           "    motion: {type: back_and_forth, from: [5, 1, 4], to: [5, 9, 4], "
                           "speed: 1e300}\n" + kQueries,
                 "moving_obstacles[0].motion.speed", "limit");
