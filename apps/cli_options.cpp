@@ -1,13 +1,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
 #include "apps/commands.h"
+#include "planning/plan_output.h"
 
 namespace limbic::app {
 
@@ -31,13 +36,16 @@ std::shared_ptr<const World> loadWorld(const std::string& path) {
 }
 
 CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::string& help) {
-  const CLI::Validator non_negative(
+  const CLI::Validator unsigned_64(
       [](std::string& text) {
-        return text.find('-') == std::string::npos ? std::string()
-                                                   : "must be an integer >= 0, got " + text;
+        std::uint64_t value = 0;
+        const char* end = text.data() + text.size();
+        const auto [stop, error] = std::from_chars(text.data(), end, value);
+        if (!text.empty() && error == std::errc() && stop == end) return std::string();
+        return "'" + text + "' is not an integer in [0, 18446744073709551615]";
       },
-      "UINT");
-  return command->add_option("--seed", seed, help)->check(non_negative)->capture_default_str();
+      "UINT64");
+  return command->add_option("--seed", seed, help)->check(unsigned_64)->capture_default_str();
 }
 
 int jobsForThisMachine(int requested) {
@@ -46,6 +54,49 @@ int jobsForThisMachine(int requested) {
   std::cerr << "limbic: note: --jobs " << requested << " is more than the " << cores
             << " cores here; using " << cores << "\n";
   return cores;
+}
+
+nlohmann::json jsonNumber(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+std::vector<std::string> distinctNames(const std::vector<std::string>& names, const std::string& flag) {
+  if (names.empty()) throw std::invalid_argument(flag + ": no name given");
+  for (auto it = names.begin(); it != names.end(); ++it) {
+    if (it->empty()) throw std::invalid_argument(flag + ": an empty name in the list");
+    if (std::find(names.begin(), it, *it) != it) throw std::invalid_argument(flag + ": '" + *it + "' is listed twice");
+  }
+  return names;
+}
+
+std::vector<std::string> distinctNames(const std::string& list, const std::string& flag) {
+  std::vector<std::string> names;
+  std::stringstream stream(list);
+  for (std::string item; std::getline(stream, item, ',');) names.push_back(item);
+  // getline drops a trailing empty item ("bel,"), which is as much a typo as "bel,,pid".
+  if (!list.empty() && list.back() == ',') names.emplace_back();
+  return distinctNames(names, flag);
+}
+
+CLI::Validator nonEmpty() {
+  return CLI::Validator([](const std::string& value) { return value.empty() ? std::string("empty name") : std::string(); },
+                        "NOT EMPTY");
+}
+
+void prepareOutDir(const std::string& dir) {
+  if (dir.empty()) throw std::invalid_argument("--out: empty folder name");
+  try {
+    prepareOutputDir(dir);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--out: ") + e.what());
+  }
+}
+
+void reportDivergence(const std::string& command, const std::string& flight, double diverged_at_s,
+                      double covered_s) {
+  std::cerr << "limbic: " << command << ": " << flight << " diverged at t = " << textNumber(diverged_at_s, 2)
+            << " s (non-finite state or control input); metrics cover the first " << textNumber(covered_s, 2)
+            << " s\n";
 }
 
 }  // namespace limbic::app

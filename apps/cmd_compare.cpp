@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "apps/plotting.h"
 #include "planning/compare.h"
+#include "planning/output_format.h"
 #include "planning/plan_output.h"
 #include "planning/planner.h"
 
@@ -25,6 +26,7 @@ struct CompareOptions {
   std::vector<std::string> params;  ///< "planner.key=value"
   std::vector<std::string> time_limits;  ///< "planner=seconds"
   std::string out_dir = "results/compare";
+  bool plots = true;
 };
 
 /// "--param rrt.range=2" sets range=2 for planner rrt.
@@ -44,17 +46,12 @@ void addPlannerParams(CompareConfig& config, const std::vector<std::string>& ass
 /// "1.23 [1.10, 1.40]": median and inter-quartile range; "-" without samples.
 std::string formatQuartiles(const Quartiles& q, int precision) {
   if (q.samples == 0) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(precision) << q.median << " [" << q.q1 << ", " << q.q3
-      << "]";
-  return out.str();
+  return textNumber(q.median, precision) + " [" + textNumber(q.q1, precision) + ", " +
+         textNumber(q.q3, precision) + "]";
 }
 
 std::string formatMedian(const Quartiles& q, int precision) {
-  if (q.samples == 0) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(precision) << q.median;
-  return out.str();
+  return q.samples == 0 ? "-" : textNumber(q.median, precision);
 }
 
 void printTable(const CompareResults& results) {
@@ -94,11 +91,18 @@ void writeOutputs(const CompareResults& results, const std::string& dir) {
   writeRunsCsv(results, dir + "/runs.csv");
   writeCompareLogs(results, dir);
   writeComparePaths(results, dir + "/paths.csv");
+}
+
+/// The obstacle slices behind the path plots, and the plots.
+void writePlots(const CompareResults& results, const std::string& dir) {
   std::vector<PlotSlice> slices;
   for (const auto& world : results.worlds) {
     for (const Query& query : world->queries()) slices.push_back({world, query.name, query.start});
   }
   writeObstacleSlicesCsv(dir + "/obstacles.csv", slices);
+  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
+                                  dir + "/paths.csv", "--out-dir", dir});
+  runPlotScript("plot_compare.py", {"--runs", dir + "/runs.csv", "--out-dir", dir});
 }
 
 /// "--time-limit-for rrtstar=5" gives rrtstar 5 s per run.
@@ -128,15 +132,13 @@ int runCompare(const CompareOptions& options) {
   addPlannerParams(config, options.params);
   addPlannerTimeLimits(config, options.time_limits);
   const CompareStudy study(config);  // every input check happens here, before any run
-  prepareOutputDir(options.out_dir);
+  prepareOutDir(options.out_dir);
   const CompareResults results = study.run(terminalProgress());
   writeOutputs(results, options.out_dir);
   printTable(results);
   const std::string& dir = options.out_dir;
   std::cout << "wrote " << dir << "/compare.csv, compare.json, runs.csv, paths.csv, *.log\n";
-  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
-                                  dir + "/paths.csv", "--out-dir", dir});
-  runPlotScript("plot_compare.py", {"--runs", dir + "/runs.csv", "--out-dir", dir});
+  if (options.plots) writePlots(results, dir);
   return kExitOk;
 }
 
@@ -164,6 +166,7 @@ void addCompareCommand(CLI::App& root, int& exit_code) {
   addSeedOption(cmd, config.seed, "Seed of run 0; run r uses seed + r");
   cmd->add_option("--jobs", config.jobs, "Worker threads")->capture_default_str();
   cmd->add_flag("--simplify", config.simplify, "Simplify paths of planners that can");
+  cmd->add_flag("!--no-plots", options->plots, "Skip the obstacle slices and the PNG plots");
   cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
   cmd->callback([options, &exit_code] { exit_code = runCompare(*options); });
 }

@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +33,7 @@ struct FlyOptions {
   std::string controllers = "bel,pid";
   std::vector<std::string> gains_files;
   std::string params_file;
-  std::string seed = "1";  ///< parsed by seedValue: CLI11 would wrap "-1" to 2^64 - 1
+  std::uint64_t seed = 1;
   std::string out_dir = "results/fly";
   double physics_rate_hz = 1000.0;
   double control_rate_hz = 100.0;
@@ -88,16 +87,6 @@ std::vector<Scenario> requestedScenarios(const std::string& name) {
   return scenarios;
 }
 
-std::uint64_t seedValue(const std::string& text) {
-  std::uint64_t seed = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, seed);
-  if (text.empty() || error != std::errc() || stop != end) {
-    throw std::invalid_argument("--seed: '" + text + "' is not an integer in [0, 18446744073709551615]");
-  }
-  return seed;
-}
-
 /// Everything the flights read from the command line besides the controllers, checked before
 /// anything is flown or written.
 SimulationConfig simulationConfig(const FlyOptions& options) {
@@ -105,7 +94,7 @@ SimulationConfig simulationConfig(const FlyOptions& options) {
   config.physics_rate_hz = options.physics_rate_hz;
   config.control_rate_hz = options.control_rate_hz;
   config.rotor_model = parseRotorModel(options.rotor_model);
-  config.seed = seedValue(options.seed);
+  config.seed = options.seed;
   validateRates(config, "--physics-rate", "--control-rate");
   return config;
 }
@@ -268,7 +257,7 @@ void addFlyCommand(CLI::App& root, int& exit_code) {
       ->check(nonEmpty());
   fly->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)")
       ->check(nonEmpty());
-  fly->add_option("--seed", options->seed, "Sensor-noise seed, an integer >= 0")->capture_default_str();
+  addSeedOption(fly, options->seed, "Sensor-noise seed, an integer >= 0");
   fly->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
   fly->add_option("--physics-rate", options->physics_rate_hz,
                   "RK4 rate [Hz], an integer multiple of the control rate, at most 100000")

@@ -13,6 +13,7 @@
 #include "geometry/world.h"
 #include "planning/ompl_planner.h"
 #include "planning/path_metrics.h"
+#include "planning/output_format.h"
 #include "planning/plan_output.h"
 #include "planning/planner.h"
 
@@ -32,6 +33,7 @@ struct PlanOptions {
   std::optional<double> radius_m;
   bool simplify = false;
   std::string out_dir = "results/plan";
+  bool plots = true;
 };
 
 Eigen::Vector3d toPoint(const std::vector<double>& xyz, const char* flag) {
@@ -84,9 +86,10 @@ PlannerParams plannerParams(const PlanOptions& options) {
 void printSummary(const PlanSummary& s, const std::string& out_dir) {
   std::cout << std::fixed << std::setprecision(3) << s.planner << " on " << s.world << "/"
             << s.query << ": " << toString(s.result.status) << " in "
-            << s.result.stats.planning_time_s << " s, length " << s.metrics.length_m
+            << s.result.stats.planning_time_s << " s, length " << textNumber(s.metrics.length_m, 3)
             << " m, " << s.metrics.waypoints << " waypoints, min clearance "
-            << s.metrics.min_clearance_m << " m, turning " << s.metrics.smoothness_rad
+            << textNumber(s.metrics.min_clearance_m, 3) << " m, turning "
+            << textNumber(s.metrics.smoothness_rad, 3)
             << " rad, " << s.result.stats.collision_checks << " collision checks\n"
             << "wrote " << out_dir << "/path.csv, " << out_dir << "/summary.json\n";
 }
@@ -133,13 +136,22 @@ PlanningProblem makeProblem(const std::shared_ptr<const World>& world, const Que
   return problem;
 }
 
+/// The obstacle slices through the query and the top/side plot of the path.
+void writePlot(const std::shared_ptr<const World>& world, const Query& query,
+               const std::string& planner, const std::string& dir) {
+  writeObstacleSlicesCsv(dir + "/obstacles.csv", {{world, query.name, query.start}});
+  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
+                                  dir + "/path.csv", "--world", world->name(), "--query",
+                                  query.name, "--planner", planner, "--out-dir", dir});
+}
+
 int runPlan(const PlanOptions& options) {
   const std::shared_ptr<const World> world = loadWorld(options.world_file);
   const Query query = selectQuery(*world, options);
   const PlanningProblem problem = makeProblem(world, query, options);
   const PlannerParams params = plannerParams(options);
   std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
-  prepareOutputDir(options.out_dir);
+  prepareOutDir(options.out_dir);
 
   PlanSummary summary{world->name(), query.name, planner->name(), planner->params(),
                       planner->solve(problem), {}};
@@ -148,11 +160,8 @@ int runPlan(const PlanOptions& options) {
   const std::string& dir = options.out_dir;
   writePathCsv(dir + "/path.csv", summary.result.path);
   writePlanSummaryJson(dir + "/summary.json", summary);
-  writeObstacleSlicesCsv(dir + "/obstacles.csv", {{world, query.name, query.start}});
   printSummary(summary, dir);
-  runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
-                                  dir + "/path.csv", "--world", world->name(), "--query",
-                                  query.name, "--planner", planner->name(), "--out-dir", dir});
+  if (options.plots) writePlot(world, query, planner->name(), dir);
   return summary.result.success() ? kExitOk : kExitTaskFailed;
 }
 
@@ -176,6 +185,7 @@ void addPlanCommand(CLI::App& root, int& exit_code) {
   addSeedOption(cmd, options->seed, "Random seed");
   cmd->add_option("--radius", options->radius_m, "Robot sphere radius, m (default: the world's)");
   cmd->add_flag("--simplify", options->simplify, "Simplify the path (OMPL planners)");
+  cmd->add_flag("!--no-plots", options->plots, "Skip the obstacle slices and the PNG plot");
   cmd->add_option("--out", options->out_dir, "Output folder")->capture_default_str();
   cmd->callback([options, &exit_code] { exit_code = runPlan(*options); });
 }

@@ -12,6 +12,7 @@
 #include "apps/commands.h"
 #include "geometry/collision_checker.h"
 #include "geometry/world.h"
+#include "planning/output_format.h"
 
 namespace limbic::app {
 namespace {
@@ -127,8 +128,8 @@ void printText(const World& world, const std::vector<QueryStatus>& queries) {
   for (const QueryStatus& s : queries) {
     const auto end = [](const EndpointStatus& e) {
       std::ostringstream out;
-      out << std::setprecision(3) << (e.free ? "free" : "NOT FREE") << ", clearance "
-          << e.clearance_m << " m";
+      out << (e.free ? "free" : "NOT FREE") << ", clearance " << textNumber(e.clearance_m, 3)
+          << " m";
       return out.str();
     };
     std::cout << "  " << s.query->name << " (robot radius " << s.robot_radius_m

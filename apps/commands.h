@@ -5,12 +5,15 @@
 /// 3 the task ran but failed (no path found, flight unstable or collided, regression).
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "geometry/world.h"
+#include "planning/output_format.h"
 
 namespace limbic::app {
 
@@ -38,5 +41,27 @@ CLI::Option* addSeedOption(CLI::App* command, std::uint64_t& seed, const std::st
 /// Worker threads for `--jobs`: more than the machine's cores only slows runs down and skews
 /// their timings, so a larger request is clamped with a note on stderr.
 int jobsForThisMachine(int requested);
+
+// --- input checks and output conventions shared by the commands ---
+
+/// A number as JSON, null when it does not exist (planning/output_format.h has the convention).
+nlohmann::json jsonNumber(double value);
+
+/// `names` (the items of a comma-separated flag); throws std::invalid_argument "<flag>: ..." for
+/// none, an empty item or an item listed twice.
+std::vector<std::string> distinctNames(const std::vector<std::string>& names, const std::string& flag);
+/// Splits a comma-separated flag value and checks it as distinctNames does.
+std::vector<std::string> distinctNames(const std::string& list, const std::string& flag);
+
+/// CLI11 check for a file or folder flag: an empty value would silently mean "not given".
+CLI::Validator nonEmpty();
+
+/// Creates the --out folder `dir` and checks that it is writable; throws std::invalid_argument
+/// "--out: ..." otherwise.
+void prepareOutDir(const std::string& dir);
+
+/// The one stderr line of a diverged flight: "limbic: <command>: <flight> diverged at t = ...".
+void reportDivergence(const std::string& command, const std::string& flight, double diverged_at_s,
+                      double covered_s);
 
 }  // namespace limbic::app

@@ -12,6 +12,7 @@ add_library(limbic_planning
   codesign.cpp
   # --- metrics, comparison harness, benchmark logs, regression suite ---
   path_metrics.cpp
+  output_format.cpp
   plan_output.cpp
   benchmark_log.cpp
   compare.cpp

@@ -21,16 +21,10 @@
 
 #include "planning/benchmark_log.h"
 #include "planning/ompl_planner.h"
+#include "planning/output_format.h"
 
 namespace limbic {
 namespace {
-
-std::string formatDouble(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
 
 void checkConfig(const CompareConfig& config) {
   if (config.world_files.empty()) throw std::invalid_argument("compare: no world given");
@@ -150,7 +144,7 @@ const std::vector<std::pair<std::string, Quartiles CaseSummary::*>>& summaryMetr
 BenchmarkLogRun toLogRun(const CompareRun& run) {
   const PlanResult& result = run.result;
   BenchmarkLogRun values = {
-      {"time REAL", formatDouble(result.stats.planning_time_s)},
+      {"time REAL", csvNumber(result.stats.planning_time_s)},
       {"solved BOOLEAN", result.success() ? "1" : "0"},
       {"status ENUM", std::to_string(omplStatusCode(result.status))},
       {"approximate solution BOOLEAN",
@@ -160,9 +154,9 @@ BenchmarkLogRun toLogRun(const CompareRun& run) {
       {"seed INTEGER", std::to_string(run.seed)},
   };
   if (!result.path.empty()) {
-    values["solution length REAL"] = formatDouble(run.metrics.length_m);
-    values["solution clearance REAL"] = formatDouble(run.metrics.min_clearance_m);
-    values["solution turning angle REAL"] = formatDouble(run.metrics.smoothness_rad);
+    values["solution length REAL"] = csvNumber(run.metrics.length_m);
+    values["solution clearance REAL"] = csvNumber(run.metrics.min_clearance_m);
+    values["solution turning angle REAL"] = csvNumber(run.metrics.smoothness_rad);
     values["solution waypoints INTEGER"] = std::to_string(run.metrics.waypoints);
   }
   return values;
@@ -338,7 +332,7 @@ void writeCompareCsv(const CompareResults& results, const std::string& file) {
         << summary.successes << ',' << summary.success_rate;
     for (const auto& metric : summaryMetrics()) {
       const Quartiles& q = summary.*(metric.second);
-      out << ',' << q.q1 << ',' << q.median << ',' << q.q3;
+      out << ',' << csvNumber(q.q1) << ',' << csvNumber(q.median) << ',' << csvNumber(q.q3);
     }
     out << '\n';
   }
@@ -392,10 +386,11 @@ void writeRunsCsv(const CompareResults& results, const std::string& file) {
     const CompareCase& c = results.cases[run.case_index];
     out << c.world << ',' << c.query << ',' << c.planner << ',' << run.run << ',' << run.seed
         << ',' << toString(run.result.status) << ',' << run.result.success() << ','
-        << run.result.stats.planning_time_s << ',' << run.result.stats.collision_checks << ','
-        << run.result.stats.iterations << ',' << run.metrics.waypoints << ','
-        << run.metrics.length_m << ',' << run.metrics.min_clearance_m << ','
-        << run.metrics.smoothness_rad << '\n';
+        << csvNumber(run.result.stats.planning_time_s) << ','
+        << run.result.stats.collision_checks << ',' << run.result.stats.iterations << ','
+        << run.metrics.waypoints << ',' << csvNumber(run.metrics.length_m) << ','
+        << csvNumber(run.metrics.min_clearance_m) << ',' << csvNumber(run.metrics.smoothness_rad)
+        << '\n';
   }
 }
 
@@ -426,7 +421,7 @@ std::vector<std::string> writeCompareLogs(const CompareResults& results, const s
          ++last) {
       const CompareCase& c = results.cases[last];
       BenchmarkLogPlanner planner{c.planner, makePlanner(c.planner, c.params)->params(), {}};
-      planner.common["time_limit_s"] = formatDouble(c.problem.time_limit_s);
+      planner.common["time_limit_s"] = csvNumber(c.problem.time_limit_s);
       for (std::size_t r = 0; r < runs_per_case; ++r) {
         const CompareRun& run = results.runs[last * runs_per_case + r];
         planner.runs.push_back(toLogRun(run));

@@ -23,3 +23,8 @@ add_test(NAME limbic_tune_bad_gains_file_exits_2
 limbic_add_test(bad_input_matrix_test SOURCES bad_input_matrix_test.cpp LIBS)
 target_compile_definitions(bad_input_matrix_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
 add_dependencies(bad_input_matrix_test limbic)
+
+# No file world, plan or compare writes holds nan or inf.
+limbic_add_test(outputs_finite_test SOURCES outputs_finite_test.cpp LIBS)
+target_compile_definitions(outputs_finite_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
+add_dependencies(outputs_finite_test limbic)

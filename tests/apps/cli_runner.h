@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,6 +48,19 @@ inline CommandRun runLimbic(const std::vector<std::string>& args,
   std::istringstream lines(readFile(err));
   for (std::string line; std::getline(lines, line);) run.stderr_lines.push_back(line);
   return run;
+}
+
+/// Text files (CSV, JSON, markdown, logs, YAML) under `dir` with a standalone nan/inf token in
+/// any letter case ("-nan", "inf", "NaN"); images are not text and are not read.
+inline std::vector<std::string> filesWithNonFiniteTokens(const std::filesystem::path& dir) {
+  static const std::set<std::string> kText = {".csv", ".json", ".md", ".log", ".yaml", ".txt"};
+  const std::regex token("(^|[^a-z])(nan|inf|infinity)([^a-z]|$)", std::regex::icase);
+  std::vector<std::string> bad;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file() || !kText.count(entry.path().extension().string())) continue;
+    if (std::regex_search(readFile(entry.path()), token)) bad.push_back(entry.path().string());
+  }
+  return bad;
 }
 
 /// A folder unique to this process and name, emptied.

@@ -41,15 +41,7 @@ std::string featherlightParams() {
   return path.string();
 }
 
-/// Files under `dir` with a standalone nan/inf token in any letter case ("-nan", "inf", "NaN").
-std::vector<std::string> filesWithNonFiniteTokens(const fs::path& dir) {
-  const std::regex token("(^|[^a-z])(nan|inf|infinity)([^a-z]|$)", std::regex::icase);
-  std::vector<std::string> bad;
-  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file() && std::regex_search(readFile(entry.path()), token)) bad.push_back(entry.path());
-  }
-  return bad;
-}
+using testing::filesWithNonFiniteTokens;
 
 int countLinesContaining(const std::vector<std::string>& lines, const std::string& text) {
   int count = 0;

@@ -1,0 +1,63 @@
+// Every file `world`, `plan` and `compare` write holds finite numbers only (issue 9): in a world
+// without obstacles there is no clearance, and a query nobody solves has no median length;
+// such numbers are empty CSV cells and JSON nulls, never "inf" or "nan".
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_runner.h"
+
+namespace limbic {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = LIMBIC_SOURCE_DIR;
+
+/// Two queries across an empty room: every clearance is infinite.
+std::string writeOpenWorld(const fs::path& dir) {
+  const fs::path file = dir / "open.yaml";
+  std::ofstream(file) << "bounds: {min: [0, 0, 0], max: [10, 10, 5]}\nqueries:\n"
+                         "  - {name: q, start: [1, 1, 1], goal: [9, 9, 1]}\n"
+                         "  - {name: r, start: [1, 9, 1], goal: [9, 1, 1]}\n";
+  return file.string();
+}
+
+TEST(OutputsFinite, PlanInAWorldWithoutObstacles) {
+  const fs::path dir = testing::freshScratch("finite_plan");
+  const std::string world = writeOpenWorld(dir);
+  for (const char* planner : {"bel", "rrtconnect"}) {
+    const fs::path out = dir / planner;
+    const auto run = testing::runLimbic({"plan", world, "--planner", planner, "--out", out.string()}, dir);
+    EXPECT_EQ(run.exit_code, 0) << planner;
+    EXPECT_TRUE(fs::exists(out / "summary.json"));
+    EXPECT_EQ(testing::filesWithNonFiniteTokens(out), std::vector<std::string>{});
+  }
+}
+
+TEST(OutputsFinite, CompareWithInfiniteClearancesAndUnsolvedQueries) {
+  const fs::path dir = testing::freshScratch("finite_compare");
+  const fs::path out = dir / "compare";
+  const auto run = testing::runLimbic(
+      {"compare", writeOpenWorld(dir), kSource + "/worlds/sealed.yaml", "--planners", "bel,rrtconnect",
+       "--runs", "2", "--time-limit", "0.2", "--out", out.string()},
+      dir);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "compare.csv"));
+  EXPECT_EQ(testing::filesWithNonFiniteTokens(out), std::vector<std::string>{});
+}
+
+TEST(OutputsFinite, WorldTrianglesOfMovingObstacles) {
+  const fs::path dir = testing::freshScratch("finite_world");
+  fs::create_directories(dir / "t");
+  const auto run = testing::runLimbic({"world", kSource + "/worlds/moving.yaml", "--json", "--time",
+                                       "1e5", "--triangles-csv", (dir / "t" / "triangles.csv").string()},
+                                      dir);
+  EXPECT_EQ(run.exit_code, 0);
+  std::ofstream(dir / "t" / "summary.json") << run.stdout_text;
+  EXPECT_EQ(testing::filesWithNonFiniteTokens(dir / "t"), std::vector<std::string>{});
+}
+
+}  // namespace
+}  // namespace limbic
