@@ -5,6 +5,8 @@
 /// boxes) visits those few instead of all of them.
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cassert>
 #include <limits>
 #include <numeric>
 #include <unsupported/Eigen/BVH>
@@ -18,6 +20,8 @@ class BoxIndex {
  public:
   BoxIndex() = default;
   explicit BoxIndex(std::vector<Eigen::AlignedBox3d> boxes) : boxes_(std::move(boxes)) {
+    assert(std::none_of(boxes_.begin(), boxes_.end(),
+                        [](const Eigen::AlignedBox3d& b) { return b.isEmpty(); }));
     std::vector<int> ids(boxes_.size());
     std::iota(ids.begin(), ids.end(), 0);
     tree_.init(ids.begin(), ids.end(), boxes_.begin(), boxes_.end());

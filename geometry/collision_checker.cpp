@@ -5,6 +5,7 @@
 #include <fcl/geometry/shape/sphere.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -305,6 +306,7 @@ std::optional<PathViolation> CollisionChecker::validateTrajectory(
     throw std::invalid_argument("validateTrajectory: " + std::to_string(points.size()) +
                                 " points but " + std::to_string(times_s.size()) + " times");
   }
+  assert(std::is_sorted(times_s.begin(), times_s.end()));
   if (points.size() == 1) {
     point_checks_.fetch_add(1, std::memory_order_relaxed);
     return firstViolation(points[0], points[0], times_s[0], times_s[0], scope, 0);

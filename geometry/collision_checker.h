@@ -87,7 +87,8 @@ class CollisionChecker {
                                             const QueryScope& scope = {}) const;
   /// A flown trajectory: point i is checked against the moving obstacles at times_s[i], and the
   /// segment i -> i + 1 at times interpolated linearly between its ends (scope.time_s is
-  /// ignored). nullopt when free. Throws std::invalid_argument if the sizes differ.
+  /// ignored). nullopt when free. Times must not decrease (asserted in debug builds). Throws
+  /// std::invalid_argument if the sizes differ.
   std::optional<PathViolation> validateTrajectory(const std::vector<Eigen::Vector3d>& points,
                                                   const std::vector<double>& times_s,
                                                   const QueryScope& scope = {}) const;

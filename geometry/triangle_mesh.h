@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cassert>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +53,10 @@ class ClosedSolid {
   double signedVolume() const;
   /// +1 for a body, -1 for a cavity (see closedSolids()).
   int orientation() const { return orientation_; }
-  void setOrientation(int orientation) { orientation_ = orientation; }
+  void setOrientation(int orientation) {
+    assert(orientation == 1 || orientation == -1);
+    orientation_ = orientation;
+  }
   /// True when p lies inside the solid: ray parity, voted over three skew ray directions so
   /// that a ray grazing an edge or vertex cannot flip the answer.
   bool contains(const Eigen::Vector3d& p) const;

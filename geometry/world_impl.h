@@ -4,6 +4,8 @@
 /// never include it outside geometry/*.cpp.
 
 #include <Eigen/Geometry>
+#include <cassert>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,9 +29,12 @@ struct MovingSolid {
   Motion motion;
 
   Eigen::Isometry3d poseAt(double t_s) const {
+    assert(std::isfinite(t_s));
+    assert((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-9);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = rotation;
     pose.translation() = motion.position(t_s);
+    assert(pose.translation().allFinite());
     return pose;
   }
 };

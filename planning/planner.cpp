@@ -1,5 +1,7 @@
 #include "planning/planner.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -91,7 +93,16 @@ PlanResult Planner::solve(const PlanningProblem& problem) {
   if (std::optional<ProblemDefect> defect = problemDefect(problem)) {
     throw InvalidProblem(std::move(*defect));
   }
-  return solveValid(problem);
+  PlanResult result = solveValid(problem);
+  // Every planner promises a finite path, and for a success one from the start to the goal
+  // region that the checker accepts.
+  assert(std::all_of(result.path.begin(), result.path.end(),
+                     [](const Eigen::Vector3d& p) { return p.allFinite(); }));
+  assert(!result.success() ||
+         (!result.path.empty() && result.path.front() == problem.start &&
+          (result.path.back() - problem.goal).norm() <= problem.goal_tolerance_m + 1e-9 &&
+          !problem.checker->validatePath(result.path)));
+  return result;
 }
 
 }  // namespace limbic
