@@ -217,11 +217,36 @@ class OfflineSearch {
                                       std::chrono::duration<double>(problem_.time_limit_s));
     route_ = routeCoarseToFine(checker_, grid, path_.back(), problem_.goal);
     checks_ += route_.collision_checks;
-    if (route_.status == RouteStatus::kNoRoute) return PlannerStatus::kInfeasible;
+    if (route_.status == RouteStatus::kNoRoute) return routeBeyondTheFinestGrid(grid);
     if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
     follower_.emplace(route_.points);
     return std::nullopt;
   }
+
+  /// A grid without a route proves nothing (its centres may all miss a narrow opening): the
+  /// goal is called unreachable only when the flood of provesUnreachable() proves it, and
+  /// otherwise ever finer grids are searched until one has a route or the time or the cell
+  /// budget runs out (a timeout).
+  std::optional<PlannerStatus> routeBeyondTheFinestGrid(NavigationGridOptions grid) {
+    double cell_m = grid.cell_size_m > 0.0 ? grid.cell_size_m : kFinestCellRadii * radius();
+    while (true) {
+      grid.cell_size_m = cell_m;
+      const UnreachabilityProof proof =
+          NavigationGrid(checker_, grid).provesUnreachable(path_.back(), problem_.goal);
+      checks_ += proof.collision_checks;
+      if (proof.proved) return PlannerStatus::kInfeasible;
+      grid.cell_size_m = cell_m *= 0.5;
+      route_ = NavigationGrid(checker_, grid).route(path_.back(), problem_.goal);
+      checks_ += route_.collision_checks;
+      if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
+      if (route_.status == RouteStatus::kFound) {
+        follower_.emplace(route_.points);
+        return std::nullopt;
+      }
+    }
+  }
+
+  double radius() const { return checker_.body().boundingRadius(); }
 
   /// Distance still to go: straight to the goal before the route exists, along it after.
   double progressMeasure() const {
@@ -265,6 +290,8 @@ class OfflineSearch {
   }
 
   static constexpr double kProgressEpsilon_m = 0.05;
+  /// The finest level of routeCoarseToFine, in robot radii.
+  static constexpr double kFinestCellRadii = 0.5;
   static constexpr double kClearanceFloor_m = 0.01;
 
   const BelPlannerOptions& options_;

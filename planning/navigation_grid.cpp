@@ -264,6 +264,61 @@ Eigen::Vector3d NavigationGrid::centre(const Cell& c) const {
   return origin_ + (c.cast<double>().array() + 0.5).matrix() * cell_size_m_;
 }
 
+Eigen::AlignedBox3d NavigationGrid::region(const Cell& c) const {
+  const Eigen::Vector3d low = origin_ + c.cast<double>() * cell_size_m_;
+  Eigen::Vector3d high = low + Eigen::Vector3d::Constant(cell_size_m_);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (c[axis] == dims_[axis] - 1) high[axis] = checker_.world().bounds().max[axis];
+  }
+  return Eigen::AlignedBox3d(low, high);
+}
+
+bool NavigationGrid::surelyBlocked(const Cell& c, const QueryScope& scope,
+                                   std::uint64_t& checks) const {
+  ++checks;
+  const Eigen::AlignedBox3d box = region(c);
+  const double half_diagonal_m = 0.5 * box.diagonal().norm();
+  QueryScope near = scope;
+  near.max_range_m = std::min(scope.max_range_m, 2.0 * half_diagonal_m);
+  // Clearance changes by at most the distance moved: below minus the half diagonal at the
+  // centre, it is negative everywhere in the cell.
+  return checker_.clearance(box.center(), near).distance_m < -half_diagonal_m;
+}
+
+UnreachabilityProof NavigationGrid::provesUnreachable(const Eigen::Vector3d& start,
+                                                     const Eigen::Vector3d& goal,
+                                                     const QueryScope& scope) const {
+  UnreachabilityProof proof;
+  const std::optional<Cell> start_cell = cellOf(start), goal_cell = cellOf(goal);
+  if (!start_cell || !goal_cell || cellCount() > options_.max_cells) return proof;
+  const std::size_t goal_index = index(*goal_cell);
+  enum : std::uint8_t { kUnseen, kReached, kSurelyBlocked };
+  std::vector<std::uint8_t> state(cellCount(), kUnseen);
+  std::queue<std::size_t> frontier;
+  frontier.push(index(*start_cell));
+  state[frontier.front()] = kReached;
+  for (std::size_t visited = 1; !frontier.empty(); ++visited) {
+    const std::size_t current = frontier.front();
+    frontier.pop();
+    if (current == goal_index) return proof;
+    constexpr std::size_t kClockEvery = 1024;  // cells between clock reads
+    if (visited % kClockEvery == 0 && std::chrono::steady_clock::now() > options_.deadline) {
+      return proof;
+    }
+    const Cell cell = cellAt(current);
+    for (const Eigen::Vector3i& step : neighbourOffsets().steps) {
+      const Cell next = cell + step;
+      if (!inside(next)) continue;
+      const std::size_t i = index(next);
+      if (state[i] != kUnseen) continue;
+      state[i] = surelyBlocked(next, scope, proof.collision_checks) ? kSurelyBlocked : kReached;
+      if (state[i] == kReached) frontier.push(i);
+    }
+  }
+  proof.proved = true;
+  return proof;
+}
+
 std::size_t NavigationGrid::index(const Cell& c) const {
   return static_cast<std::size_t>(c.x()) +
          static_cast<std::size_t>(dims_.x()) *

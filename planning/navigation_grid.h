@@ -8,6 +8,7 @@
 /// the planner's sensory input points out of a trap instead of into it.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -37,6 +38,11 @@ struct GridRoute {
   std::vector<Eigen::Vector3d> points;
   std::size_t expanded_cells = 0;
   std::uint64_t collision_checks = 0;  ///< clearance and segment queries of this search
+};
+
+struct UnreachabilityProof {
+  bool proved = false;
+  std::uint64_t collision_checks = 0;  ///< clearance queries of the flood
 };
 
 /// What an online planner has sensed: the union of balls of the sensing range around the
@@ -73,6 +79,15 @@ class NavigationGrid {
   GridRoute route(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                   const QueryScope& scope = {}, const SensedRegion* sensed = nullptr) const;
 
+  /// True only when it is proved that no path of the body joins start and goal inside the
+  /// bounds (scope's obstacles frozen): a 26-connected flood from the start's cell through
+  /// every cell that is not surely blocked (the body collides everywhere in it, by one
+  /// clearance query and the 1-Lipschitz bound) never reaches the goal's cell. Sound at any
+  /// cell size, since every cell a free path crosses holds a free point; false, proving
+  /// nothing, when the flood reaches the goal or the deadline or the cell budget stops it.
+  UnreachabilityProof provesUnreachable(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                        const QueryScope& scope = {}) const;
+
   double cellSize() const { return cell_size_m_; }
 
  private:
@@ -80,6 +95,9 @@ class NavigationGrid {
   using Cell = Eigen::Vector3i;
   std::optional<Cell> cellOf(const Eigen::Vector3d& p) const;
   Eigen::Vector3d centre(const Cell& c) const;
+  /// The region a cell stands for: the last cell on an axis reaches to the upper bound.
+  Eigen::AlignedBox3d region(const Cell& c) const;
+  bool surelyBlocked(const Cell& c, const QueryScope& scope, std::uint64_t& checks) const;
   std::size_t index(const Cell& c) const;
   Cell cellAt(std::size_t index) const;
   bool inside(const Cell& c) const;

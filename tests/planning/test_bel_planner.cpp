@@ -49,6 +49,18 @@ bool fineCheck(const CollisionChecker& checker, const Path& path) {
   return true;
 }
 
+TEST(BelPlanner, ANarrowSlotThatEveryGridMissesIsNoInfeasibility) {
+  // tests/data/slot_between_grid_centres.yaml: RRTConnect solves it, so "infeasible" would be a
+  // false proof; the planner refines its grid instead until it sees the slot.
+  const auto world =
+      World::load(std::string(LIMBIC_SOURCE_DIR) + "/tests/data/slot_between_grid_centres.yaml");
+  const PlanningProblem problem = problemFor(world, world->queries().front());
+  const PlanResult result = BelPlanner().solve(problem);
+  ASSERT_TRUE(result.success()) << toString(result.status);
+  EXPECT_FALSE(problem.checker->validatePath(result.path).has_value());
+  EXPECT_TRUE(makePlanner("rrtconnect")->solve(problem).success());
+}
+
 class BelPlannerOnWorld : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BelPlannerOnWorld, SolvesEveryQueryWithAValidPathOrReportsNoPath) {
@@ -60,7 +72,7 @@ TEST_P(BelPlannerOnWorld, SolvesEveryQueryWithAValidPathOrReportsNoPath) {
     BelPlanner planner;
     const PlanResult result = planner.solve(problem);
     if (!world->solvable()) {
-      // The route search is exhaustive on its finest grid: a proof, not a timeout.
+      // Proved by the flood of the cells that are not surely blocked, not by a grid search.
       EXPECT_EQ(result.status, PlannerStatus::kInfeasible) << toString(result.status);
       continue;
     }

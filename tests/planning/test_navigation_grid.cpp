@@ -38,6 +38,37 @@ TEST(NavigationGrid, SealedGoalHasNoRouteOnTheFinestGrid) {
   EXPECT_EQ(routeCoarseToFine(checker, {}, query.start, query.goal).status, RouteStatus::kNoRoute);
 }
 
+std::shared_ptr<const World> slotWorld() {
+  return World::load(std::string(LIMBIC_SOURCE_DIR) + "/tests/data/slot_between_grid_centres.yaml");
+}
+
+TEST(NavigationGrid, TheFloodProvesTheSealedGoalUnreachable) {
+  const auto world = loadWorld("sealed");
+  const CollisionChecker checker = checkerFor(world);
+  const Query& query = world->queries().front();
+  NavigationGridOptions options;
+  options.cell_size_m = 0.5 * checker.body().radius_m;
+  const UnreachabilityProof proof =
+      NavigationGrid(checker, options).provesUnreachable(query.start, query.goal);
+  EXPECT_TRUE(proof.proved);
+  EXPECT_GT(proof.collision_checks, 0u);
+}
+
+TEST(NavigationGrid, NoRouteOnTheGridsIsNoProof) {
+  // The slot's free band lies between every centre of the three grids: none has a route, yet
+  // a path exists, and the flood must not call the goal unreachable at any of those sizes.
+  const auto world = slotWorld();
+  const CollisionChecker checker = checkerFor(world);
+  const Query& query = world->queries().front();
+  EXPECT_EQ(routeCoarseToFine(checker, {}, query.start, query.goal).status, RouteStatus::kNoRoute);
+  for (const double radii : {2.0, 1.0, 0.5}) {
+    NavigationGridOptions options;
+    options.cell_size_m = radii * checker.body().radius_m;
+    EXPECT_FALSE(NavigationGrid(checker, options).provesUnreachable(query.start, query.goal).proved)
+        << radii;
+  }
+}
+
 TEST(NavigationGrid, UnsensedSpaceIsAssumedFree) {
   // Nothing sensed yet around the wall: the optimistic route runs straight through it, which a
   // route over the sensed wall does not.
