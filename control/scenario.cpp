@@ -90,12 +90,18 @@ class MetricsAccumulator {
   }
 
   FlightMetrics finish(bool stable, double flight_time_s) {
+    constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
     m_.stable = stable;
     m_.flight_time_s = flight_time_s;
-    m_.rmse_position_m = samples_ > 0 ? std::sqrt(squared_error_sum_ / samples_)
-                                      : std::numeric_limits<double>::quiet_NaN();
-    m_.settling_time_s = settled_ ? std::max(0.0, last_outside_band_s_ - reference_end_s_)
-                                  : std::numeric_limits<double>::quiet_NaN();
+    if (samples_ == 0) {  // nothing was flown: no metric exists, none may look perfect
+      m_.rmse_position_m = m_.max_position_error_m = m_.max_attitude_deg = kNone;
+      m_.overshoot_z_m = m_.control_effort = m_.settling_time_s = kNone;
+      return m_;
+    }
+    m_.rmse_position_m = std::sqrt(squared_error_sum_ / samples_);
+    // Settling is judged at the end of the flight: one that did not fly to the end never settled.
+    m_.settling_time_s = settled_ && stable ? std::max(0.0, last_outside_band_s_ - reference_end_s_)
+                                            : kNone;
     return m_;
   }
 

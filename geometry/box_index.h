@@ -73,8 +73,15 @@ class BoxIndex {
     const std::vector<Eigen::AlignedBox3d>& boxes;
     LowerBound& lower_bound;
     Objective& objective;
+    double best = std::numeric_limits<double>::infinity();
     double minimumOnVolume(const Eigen::AlignedBox3d& volume) { return lower_bound(volume); }
-    double minimumOnObject(int i) { return objective(i); }
+    double minimumOnObject(int i) {
+      // KdBVH opens every object of a node it visits; one whose own box cannot beat the best
+      // so far is not evaluated.
+      if (!(lower_bound(boxes[i]) < best)) return best;
+      best = std::min(best, objective(i));
+      return best;
+    }
   };
 
   std::vector<Eigen::AlignedBox3d> boxes_;

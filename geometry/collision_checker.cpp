@@ -186,7 +186,10 @@ ClearanceResult CollisionChecker::nearest(const Eigen::Vector3d& p, const QueryS
   if (world.static_meshes) consider(*world.static_meshes, Eigen::Isometry3d::Identity());
   world.static_primitive_index.minimum(
       [&](const Eigen::AlignedBox3d& box) {
-        const double gap_m = box.exteriorDistance(p) - model_->bounding_radius_m;
+        // Inside a box, the body's depth in what it holds is unbounded below.
+        const double exterior_m = box.exteriorDistance(p);
+        if (exterior_m <= 0.0) return -std::numeric_limits<double>::infinity();
+        const double gap_m = exterior_m - model_->bounding_radius_m;
         return gap_m > best.distance_m ? std::numeric_limits<double>::infinity() : gap_m;
       },
       [&](int i) {
@@ -199,7 +202,12 @@ ClearanceResult CollisionChecker::nearest(const Eigen::Vector3d& p, const QueryS
   return best;
 }
 
-double CollisionChecker::segmentResolution() const { return 0.5 * body_.boundingRadius(); }
+double CollisionChecker::segmentResolution() const {
+  // Samples closer than the body is thin: a box sampled at half its bounding radius could step
+  // over a plate thinner than its shortest side.
+  if (body_.box_half_extents_m) return body_.box_half_extents_m->minCoeff();
+  return 0.5 * body_.radius_m;
+}
 
 bool CollisionChecker::sweptCollides(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                      const QueryScope& scope) const {

@@ -78,8 +78,9 @@ class CollisionChecker {
   /// segmentResolution() (both ends included). Counts one segment check.
   bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    const QueryScope& scope = {}) const;
-  /// Sampling resolution, bounding radius / 2: box bodies, and trajectories whose obstacles
-  /// move along a segment, are checked at samples no farther apart than this.
+  /// Sampling resolution: half the radius of a sphere body, the smallest half extent of a box
+  /// body. Box bodies, and trajectories whose obstacles move along a segment, are checked at
+  /// samples no farther apart than this.
   double segmentResolution() const;
   /// Every waypoint and segment of the path; nullopt when the whole path (or an empty one) is
   /// free. Counts one segment check per segment (one point check for a single waypoint).

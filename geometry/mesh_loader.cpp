@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <limits>
 
@@ -19,6 +20,25 @@ std::optional<std::string> notARegularFile(const std::string& path) {
   return std::nullopt;
 }
 
+namespace {
+
+void requireIndexedFaces(const aiScene& scene, const std::string& path) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& part = *scene.mMeshes[m];
+    for (unsigned f = 0; f < part.mNumFaces; ++f) {
+      const aiFace& face = part.mFaces[f];
+      const bool indices_valid = std::all_of(face.mIndices, face.mIndices + face.mNumIndices,
+                                             [&part](unsigned i) { return i < part.mNumVertices; });
+      if (face.mNumIndices == 0 || face.mIndices == nullptr || !indices_valid) {
+        throw MeshLoadError("mesh '" + path + "': face " + std::to_string(f) + " of part " +
+                            std::to_string(m) + " has no valid vertex indices");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 TriangleMesh loadMeshFile(const std::string& path) {
   if (const std::optional<std::string> why = notARegularFile(path)) {
     throw MeshLoadError("mesh '" + path + "': " + *why);
@@ -26,9 +46,15 @@ TriangleMesh loadMeshFile(const std::string& path) {
   Assimp::Importer importer;
   // Meshes are geometry only: drop points and lines so that only triangles remain.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // Read first and post-process after checking the faces: assimp's triangulation aborts the
+  // process (ai_assert) on a face without indices, which some malformed files declare.
+  if (importer.ReadFile(path, 0) == nullptr) {
+    throw MeshLoadError("cannot read mesh '" + path + "': " + importer.GetErrorString());
+  }
+  requireIndexedFaces(*importer.GetScene(), path);
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
+      importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                   aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (scene == nullptr) {
     throw MeshLoadError("cannot read mesh '" + path + "': " + importer.GetErrorString());
   }

@@ -24,6 +24,7 @@ void requirePositive(double value, const char* what) {
 
 Motion::Motion(MotionKind kind, std::vector<Eigen::Vector3d> points, double period_s)
     : kind_(kind), points_(std::move(points)), period_s_(period_s) {
+  requirePositive(period_s_, "period");  // also one that a tiny speed made overflow
   if (kind_ != MotionKind::kCircle) perimeter_m_ = loopPerimeter(points_);
 }
 

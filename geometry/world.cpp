@@ -334,6 +334,17 @@ class WorldParser {
     }
   }
 
+  /// A motion the numbers allow one by one can still be degenerate as a whole (a period that
+  /// overflows from a tiny speed): Motion's own check, reported under the field path.
+  template <typename Make>
+  Motion motionOrFail(const std::string& path, Make make) const {
+    try {
+      return make();
+    } catch (const std::invalid_argument& e) {
+      fail(path, e.what());
+    }
+  }
+
   Motion motion(const YAML::Node& node, const std::string& path) const {
     expectMap(node, path);
     const std::string type = text(required(node, "type", path), child(path, "type"));
@@ -343,7 +354,7 @@ class WorldParser {
       const Eigen::Vector3d from = vector3(required(node, "from", path), child(path, "from"));
       const Eigen::Vector3d to = vector3(required(node, "to", path), child(path, "to"));
       if ((to - from).norm() <= 0.0) fail(child(path, "to"), "must differ from 'from'");
-      return Motion::backAndForth(from, to, speed());
+      return motionOrFail(path, [&] { return Motion::backAndForth(from, to, speed()); });
     }
     if (type == "circle") {
       expectKeys(node, path, {"type", "center", "radius", "period", "speed", "phase_deg"});
@@ -356,7 +367,9 @@ class WorldParser {
                                              : 2.0 * M_PI * radius_m / speed();
       const double phase_deg =
           node["phase_deg"] ? number(node["phase_deg"], child(path, "phase_deg")) : 0.0;
-      return Motion::circle(centre, radius_m, period_s, phase_deg * M_PI / 180.0);
+      return motionOrFail(path, [&] {
+        return Motion::circle(centre, radius_m, period_s, phase_deg * M_PI / 180.0);
+      });
     }
     if (type == "waypoint_loop") {
       expectKeys(node, path, {"type", "waypoints", "speed"});
@@ -366,11 +379,8 @@ class WorldParser {
       if (list.size() < 2) fail(list_path, "needs at least 2 waypoints");
       std::vector<Eigen::Vector3d> waypoints;
       for (std::size_t i = 0; i < list.size(); ++i) waypoints.push_back(vector3(list[i], item(list_path, i)));
-      try {
-        return Motion::waypointLoop(std::move(waypoints), speed());
-      } catch (const std::invalid_argument& e) {
-        fail(list_path, e.what());
-      }
+      return motionOrFail(list_path,
+                          [&] { return Motion::waypointLoop(std::move(waypoints), speed()); });
     }
     fail(child(path, "type"),
          "unknown motion '" + type + "' (expected back_and_forth, circle or waypoint_loop)");
@@ -437,7 +447,9 @@ void validateQueries(const std::shared_ptr<const World>& world) {
 
 std::optional<std::string> robotRadiusDefect(double radius_m, const Bounds& bounds) {
   if (!(radius_m > 0.0) || !std::isfinite(radius_m)) {
-    return "robot radius must be > 0 and finite, got " + std::to_string(radius_m);
+    std::ostringstream why;
+    why << "robot radius must be > 0 and finite, got " << radius_m;
+    return why.str();
   }
   const double largest_m = bounds.extent().maxCoeff();
   if (radius_m >= largest_m) {

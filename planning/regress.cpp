@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -23,6 +25,7 @@ using nlohmann::json;
 
 constexpr double kDefaultMinSuccessRate = 1.0;
 constexpr double kDefaultLengthTolerance = 0.25;
+constexpr std::int64_t kMaxRuns = 10'000;
 /// The fine check samples four times as densely as CollisionChecker::segmentFree must.
 constexpr double kFineSamplesPerRadius = 8.0;
 
@@ -84,8 +87,27 @@ std::vector<fs::path> goldenFiles(const std::string& dir) {
   return files;
 }
 
+/// A misspelt key ("min_sucess_rate") would silently loosen the expectation it meant to set.
+void requireKnownKeys(const json& object, std::initializer_list<const char*> known,
+                      const std::string& where) {
+  if (!object.is_object()) throw std::invalid_argument(where + ": expected an object");
+  for (const auto& [key, value] : object.items()) {
+    const bool listed = std::any_of(known.begin(), known.end(),
+                                    [&key = key](const char* k) { return key == k; });
+    if (!listed) throw std::invalid_argument(where + ": unknown key '" + key + "'");
+  }
+}
+
 CompareConfig studyConfig(const json& golden, const fs::path& file) {
   const std::string where = file.string();
+  requireKnownKeys(golden, {"world", "runs", "seed", "time_limit_s", "planners", "cases"}, where);
+  if (!field<json>(golden, "runs", where).is_number_integer()) {
+    throw std::invalid_argument(where + ": field 'runs' must be an integer");
+  }
+  if (const auto runs = field<std::int64_t>(golden, "runs", where); runs > kMaxRuns) {
+    throw std::invalid_argument(where + ": field 'runs' must be at most " +
+                                std::to_string(kMaxRuns));
+  }
   CompareConfig config;
   config.world_files = {(file.parent_path() / field<std::string>(golden, "world", where))
                             .lexically_normal()
@@ -101,8 +123,9 @@ CompareConfig studyConfig(const json& golden, const fs::path& file) {
   config.seed = field<std::uint64_t>(golden, "seed", where);
   config.time_limit_s = field<double>(golden, "time_limit_s", where);
   if (!(config.time_limit_s > 0.0) || config.time_limit_s > kMaxTimeLimit_s) {
-    throw std::invalid_argument(where + ": field 'time_limit_s' must be > 0 and at most " +
-                                std::to_string(kMaxTimeLimit_s) + " s");
+    std::ostringstream why;
+    why << where << ": field 'time_limit_s' must be > 0 and at most " << kMaxTimeLimit_s << " s";
+    throw std::invalid_argument(why.str());
   }
   const json planners = field<json>(golden, "planners", where);
   if (!planners.is_object() || planners.empty()) {
@@ -183,6 +206,8 @@ void requireValidCases(const json& cases, const std::string& file) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string where = file + ": cases[" + std::to_string(i) + "]";
     const json& c = cases[i];
+    requireKnownKeys(c, {"query", "planner", "min_success_rate", "median_length_m", "length_tolerance"},
+                     where);
     field<std::string>(c, "query", where);
     field<std::string>(c, "planner", where);
     requireFraction(c, "min_success_rate", 0.0, 1.0, where);
@@ -194,14 +219,34 @@ void requireValidCases(const json& cases, const std::string& file) {
   }
 }
 
+/// Every stored case names one query and planner of the study, once: a case that matches
+/// nothing would be dropped without a word.
+void requireCasesInStudy(const json& cases, const CompareStudy& study, const std::string& file) {
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::pair<std::string, std::string> key{cases[i].at("query").get<std::string>(),
+                                                  cases[i].at("planner").get<std::string>()};
+    const bool in_study = std::any_of(
+        study.cases().begin(), study.cases().end(),
+        [&key](const CompareCase& c) { return c.query == key.first && c.planner == key.second; });
+    const std::string where = file + ": cases[" + std::to_string(i) + "]";
+    if (!in_study) {
+      throw std::invalid_argument(where + ": no query '" + key.first + "' with planner '" +
+                                  key.second + "' in this study");
+    }
+    if (!seen.insert(key).second) throw std::invalid_argument(where + ": case given twice");
+  }
+}
+
 /// The study of one golden file; its input errors are reported under the file's name.
-CompareResults runStudy(const CompareConfig& config, const fs::path& file) {
+CompareResults runStudy(const CompareConfig& config, const json& cases, const fs::path& file) {
   std::optional<CompareStudy> study;
   try {
     study.emplace(config);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(file.string() + ": " + e.what());
   }
+  requireCasesInStudy(cases, *study, file.string());
   return study->run();
 }
 
@@ -212,7 +257,7 @@ std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool 
   config.jobs = jobs;
   const json cases = optionalField<json>(golden, "cases", json::array(), file.string());
   requireValidCases(cases, file.string());
-  const CompareResults results = runStudy(config, file);
+  const CompareResults results = runStudy(config, cases, file);
   json updated_cases = json::array();
   std::map<double, std::shared_ptr<const CollisionChecker>> fine_checkers;
 

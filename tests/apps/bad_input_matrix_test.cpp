@@ -62,6 +62,11 @@ void writeBadFiles(const fs::path& d) {
   write("float_overflow_mesh.yaml", meshWorld("file: float_overflow.obj"));
   write("flat_mesh.yaml", meshWorld("file: flat.obj"));
   write("no_faces_mesh.yaml", meshWorld("file: no_faces.obj"));
+  // A fuzzer's find: PLY faces without indices, on which assimp's triangulation aborted.
+  fs::copy_file(fs::path(LIMBIC_SOURCE_DIR) / "tests/fuzz/regressions/fuzz_mesh_ply/"
+                                              "face_with_under_3_indices_aborts_in_triangulate.ply",
+                d / "faceless.ply", fs::copy_options::overwrite_existing);
+  write("faceless_mesh.yaml", meshWorld("file: faceless.ply"));
   write("garbage_mesh.yaml", meshWorld("file: garbage.stl"));
   write("missing_mesh.yaml", meshWorld("file: nothing_here.obj"));
   write("devnull_mesh.yaml", meshWorld("file: /dev/null"));
@@ -85,6 +90,10 @@ void writeBadFiles(const fs::path& d) {
         kBounds + "queries:\n  - {name: q, start: [-1, 5, 1], goal: [9, 5, 1]}\n");
   write("goal_in_wall.yaml", kBounds + "obstacles:\n  - mesh: {file: wall.obj}\n" +
                                  "queries:\n  - {name: q, start: [1, 5, 1], goal: [5, 5, 1]}\n");
+  write("circle_period_overflow.yaml", kBounds +
+                                           "moving_obstacles:\n  - sphere: {radius: 0.5}\n    motion: {type: "
+                                           "circle, center: [5, 5, 4], radius: 1e6, speed: 1e-308}\n" +
+                                           kQueries);
   write("speed_huge.yaml", kBounds +
                                "moving_obstacles:\n  - sphere: {radius: 0.5}\n    motion: {type: "
                                "back_and_forth, from: [5, 1, 4], to: [5, 9, 4], speed: 1e300}\n" +
@@ -110,6 +119,15 @@ void writeBadFiles(const fs::path& d) {
   write("golden_case/g.json", "{" + world + ", \"runs\": 1, \"seed\": 1, \"time_limit_s\": 1, " + planners +
                                   ", \"cases\": [{\"query\": \"through_window\", \"planner\": \"rrtconnect\", "
                                   "\"median_length_m\": 17, \"min_success_rate\": 2}]}");
+  write("golden_unknown_key/g.json", "{" + world + ", \"runs\": 1, \"seed\": 1, \"time_limit_s\": 1, \"bogus\": 1, " + planners + "}");
+  write("golden_runs_fraction/g.json", "{" + world + ", \"runs\": 1.5, \"seed\": 1, \"time_limit_s\": 1, " + planners + "}");
+  write("golden_runs_huge/g.json", "{" + world + ", \"runs\": 10000000000, \"seed\": 1, \"time_limit_s\": 1, " + planners + "}");
+  write("golden_case_typo/g.json", "{" + world + ", \"runs\": 1, \"seed\": 1, \"time_limit_s\": 1, " + planners +
+                                       ", \"cases\": [{\"query\": \"through_window\", \"planner\": \"rrtconnect\", "
+                                       "\"median_length_m\": 17, \"min_sucess_rate\": 1}]}");
+  write("golden_case_unmatched/g.json", "{" + world + ", \"runs\": 1, \"seed\": 1, \"time_limit_s\": 1, " + planners +
+                                            ", \"cases\": [{\"query\": \"nope\", \"planner\": \"rrtconnect\", "
+                                            "\"median_length_m\": 17}]}");
   write("golden_missing_world/g.json", "{\"world\": \"nowhere.yaml\", \"runs\": 1, \"seed\": 1, \"time_limit_s\": 1, " + planners + "}");
   fs::create_directories(d / "golden_empty");
   // Controller gains and quadrotor parameters.
@@ -137,6 +155,7 @@ const std::vector<BadInput>& badInputs() {
       {"world_float_overflow_vertex", {"world", "@D/float_overflow_mesh.yaml"}, "vertex 0 (inf"},
       {"world_flat_mesh", {"world", "@D/flat_mesh.yaml"}, "flat_mesh.yaml: obstacles[0].mesh.file: mesh '"},
       {"world_mesh_without_faces", {"world", "@D/no_faces_mesh.yaml"}, "no_faces_mesh.yaml: obstacles[0].mesh.file"},
+      {"world_face_without_indices", {"world", "@D/faceless_mesh.yaml"}, "face 2 of part 0 has no valid vertex indices"},
       {"world_garbage_mesh", {"world", "@D/garbage_mesh.yaml"}, "garbage_mesh.yaml: obstacles[0].mesh.file"},
       {"world_missing_mesh", {"world", "@D/missing_mesh.yaml"}, "nothing_here.obj': no such file"},
       {"world_dev_null_mesh", {"world", "@D/devnull_mesh.yaml"}, "'/dev/null': is not a regular file"},
@@ -156,6 +175,7 @@ const std::vector<BadInput>& badInputs() {
       {"world_unknown_key", {"world", "@D/unknown_key.yaml"}, "unknown_key.yaml: robot_radus: unknown key"},
       {"world_start_outside", {"world", "@D/start_outside.yaml"}, "queries[0].start: outside the bounds"},
       {"world_goal_in_wall", {"world", "@D/goal_in_wall.yaml"}, "queries[0].goal: in collision"},
+      {"world_circle_period_overflows", {"world", "@D/circle_period_overflow.yaml"}, "moving_obstacles[0].motion: period must be a positive number"},
       {"world_speed_huge", {"world", "@D/speed_huge.yaml"}, "moving_obstacles[0].motion.speed: 1e300 is beyond the limit"},
       {"world_box_negative", {"world", "@D/box_negative.yaml"}, "obstacles[0].box.size: must be > 0"},
       {"world_malformed_yaml", {"world", "@D/malformed.yaml"}, "malformed.yaml: line"},
@@ -239,6 +259,11 @@ const std::vector<BadInput>& badInputs() {
       {"regress_unknown_planner", {"regress", "--golden", "@D/golden_planner"}, "g.json: unknown planner 'nope'"},
       {"regress_param_out_of_range", {"regress", "--golden", "@D/golden_param"}, "g.json: planner rrtconnect: parameter 'range' = '-1' is out of range"},
       {"regress_case_fraction", {"regress", "--golden", "@D/golden_case"}, "g.json: cases[0]: field 'min_success_rate' must lie in [0, 1]"},
+      {"regress_unknown_key", {"regress", "--golden", "@D/golden_unknown_key"}, "g.json: unknown key 'bogus'"},
+      {"regress_runs_fraction", {"regress", "--golden", "@D/golden_runs_fraction"}, "g.json: field 'runs' must be an integer"},
+      {"regress_runs_huge", {"regress", "--golden", "@D/golden_runs_huge"}, "g.json: field 'runs' must be at most 10000"},
+      {"regress_case_key_typo", {"regress", "--golden", "@D/golden_case_typo"}, "g.json: cases[0]: unknown key 'min_sucess_rate'"},
+      {"regress_case_matches_nothing", {"regress", "--golden", "@D/golden_case_unmatched"}, "g.json: cases[0]: no query 'nope' with planner 'rrtconnect'"},
       {"regress_missing_world", {"regress", "--golden", "@D/golden_missing_world"}, "nowhere.yaml: cannot open world file"},
       {"regress_jobs_zero", {"regress", "--golden", "@S/tests/golden", "--jobs", "0"}, "--jobs must be at least 1"},
       // --- fly ---
