@@ -11,8 +11,12 @@ function(limbic_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
-add_subdirectory(geometry)
-add_subdirectory(control)
-add_subdirectory(planning)
-add_subdirectory(apps)
+# The test folders to build. The sanitizer stage of .ci/run builds geometry, planning and
+# apps only: the control suite's Ceres fits would take most of its time under ASan, and the
+# command-line tests in apps still fly every controller through the sanitized executable.
+set(LIMBIC_TEST_SUITES "geometry;control;planning;apps" CACHE STRING
+    "Folders under tests/ to build (any of geometry, control, planning, apps)")
+foreach(suite IN LISTS LIMBIC_TEST_SUITES)
+  add_subdirectory(${suite})
+endforeach()
 add_subdirectory(fuzz)

@@ -28,3 +28,8 @@ add_dependencies(bad_input_matrix_test limbic)
 limbic_add_test(outputs_finite_test SOURCES outputs_finite_test.cpp LIBS)
 target_compile_definitions(outputs_finite_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
 add_dependencies(outputs_finite_test limbic)
+
+# The fly and tune commands' outputs: diverged flights said once, no nan/inf written.
+limbic_add_test(fly_outputs_test SOURCES fly_outputs_test.cpp LIBS)
+target_compile_definitions(fly_outputs_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
+add_dependencies(fly_outputs_test limbic)

@@ -21,7 +21,3 @@ endforeach()
 # The co-design loop (planning/codesign.*) on a diverging plant and a colliding flight.
 limbic_add_test(control_codesign_divergence_test SOURCES codesign_divergence_test.cpp LIBS limbic::planning)
 
-# The fly and tune commands' output and bad-input contract, through the built executable.
-limbic_add_test(fly_outputs_test SOURCES ${PROJECT_SOURCE_DIR}/tests/apps/fly_outputs_test.cpp LIBS)
-target_compile_definitions(fly_outputs_test PRIVATE LIMBIC_EXECUTABLE="$<TARGET_FILE:limbic>")
-add_dependencies(fly_outputs_test limbic)
