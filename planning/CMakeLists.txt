@@ -3,6 +3,7 @@
 add_library(limbic_planning
   # --- planner family: one source per planner, one registry line each ---
   planner.cpp
+  stop_condition.cpp
   planner_registry.cpp
   ompl_planner.cpp
   ompl_checker.cpp

@@ -130,9 +130,11 @@ namespace {
 /// point of the move then lies in the free ball around it), or its segment was checked.
 class OfflineSearch {
  public:
-  OfflineSearch(const BelPlannerOptions& options, const PlanningProblem& problem)
+  OfflineSearch(const BelPlannerOptions& options, const PlanningProblem& problem,
+                const StopCondition& stop)
       : options_(options),
         problem_(problem),
+        stop_(stop),
         checker_(*problem.checker),
         learner_(options.gains),
         path_{problem.start} {}
@@ -143,6 +145,7 @@ class OfflineSearch {
     for (; iteration_ < options_.max_iterations; ++iteration_) {
       if (secondsSince(start_time_) > problem_.time_limit_s)
         return finish(PlannerStatus::kTimeout, std::move(path_));
+      if (stop_()) return finish(PlannerStatus::kStopped, std::move(path_));
       if (const auto failure = advance()) return finish(*failure, std::move(path_));
       if (reachedGoal()) return finishPath();
     }
@@ -215,10 +218,11 @@ class OfflineSearch {
     NavigationGridOptions grid = options_.grid;
     grid.deadline = start_time_ + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(problem_.time_limit_s));
+    grid.stop = stop_;
     route_ = routeCoarseToFine(checker_, grid, path_.back(), problem_.goal);
     checks_ += route_.collision_checks;
     if (route_.status == RouteStatus::kNoRoute) return routeBeyondTheFinestGrid(grid);
-    if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
+    if (route_.status == RouteStatus::kBudgetExhausted) return budgetStatus();
     follower_.emplace(route_.points);
     return std::nullopt;
   }
@@ -235,10 +239,11 @@ class OfflineSearch {
           NavigationGrid(checker_, grid).provesUnreachable(path_.back(), problem_.goal);
       checks_ += proof.collision_checks;
       if (proof.proved) return PlannerStatus::kInfeasible;
+      if (stop_()) return PlannerStatus::kStopped;
       grid.cell_size_m = cell_m *= 0.5;
       route_ = NavigationGrid(checker_, grid).route(path_.back(), problem_.goal);
       checks_ += route_.collision_checks;
-      if (route_.status == RouteStatus::kBudgetExhausted) return PlannerStatus::kTimeout;
+      if (route_.status == RouteStatus::kBudgetExhausted) return budgetStatus();
       if (route_.status == RouteStatus::kFound) {
         follower_.emplace(route_.points);
         return std::nullopt;
@@ -247,6 +252,10 @@ class OfflineSearch {
   }
 
   double radius() const { return checker_.body().boundingRadius(); }
+  /// A route search that ran out of budget was stopped by the caller, or by time and cells.
+  PlannerStatus budgetStatus() const {
+    return stop_() ? PlannerStatus::kStopped : PlannerStatus::kTimeout;
+  }
 
   /// Distance still to go: straight to the goal before the route exists, along it after.
   double progressMeasure() const {
@@ -296,6 +305,7 @@ class OfflineSearch {
 
   const BelPlannerOptions& options_;
   const PlanningProblem& problem_;
+  const StopCondition& stop_;
   const CollisionChecker& checker_;
   const Clock::time_point start_time_ = Clock::now();
   BelWaypointLearner learner_;
@@ -311,8 +321,8 @@ class OfflineSearch {
 
 }  // namespace
 
-PlanResult BelPlanner::solveValid(const PlanningProblem& problem) {
-  return OfflineSearch(options_, problem).run();
+PlanResult BelPlanner::solveValid(const PlanningProblem& problem, const StopCondition& stop) {
+  return OfflineSearch(options_, problem, stop).run();
 }
 
 namespace {

@@ -101,7 +101,7 @@ class BelPlanner final : public Planner {
   const BelPlannerOptions& options() const { return options_; }
 
  private:
-  PlanResult solveValid(const PlanningProblem& problem) override;
+  PlanResult solveValid(const PlanningProblem& problem, const StopCondition& stop) override;
 
   BelPlannerOptions options_;
 };

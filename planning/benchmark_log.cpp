@@ -91,6 +91,8 @@ int omplStatusCode(PlannerStatus status) {
       return ob::PlannerStatus::APPROXIMATE_SOLUTION;
     case PlannerStatus::kTimeout:
       return ob::PlannerStatus::TIMEOUT;
+    case PlannerStatus::kStopped:
+      return ob::PlannerStatus::ABORT;
     case PlannerStatus::kInvalidInput:
       return ob::PlannerStatus::INVALID_START;
     case PlannerStatus::kInfeasible:

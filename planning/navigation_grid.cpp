@@ -105,7 +105,7 @@ class GridSearch {
   bool pastDeadline() const {
     constexpr std::size_t kClockEvery = 1024;  // expansions between clock reads
     return result_.expanded_cells % kClockEvery == 0 &&
-           std::chrono::steady_clock::now() > grid_.options_.deadline;
+           (std::chrono::steady_clock::now() > grid_.options_.deadline || grid_.options_.stop());
   }
 
   /// Seeds the cells near the start that a checked segment joins to it, nearest ring first.
@@ -302,7 +302,8 @@ UnreachabilityProof NavigationGrid::provesUnreachable(const Eigen::Vector3d& sta
     frontier.pop();
     if (current == goal_index) return proof;
     constexpr std::size_t kClockEvery = 1024;  // cells between clock reads
-    if (visited % kClockEvery == 0 && std::chrono::steady_clock::now() > options_.deadline) {
+    if (visited % kClockEvery == 0 &&
+        (std::chrono::steady_clock::now() > options_.deadline || options_.stop())) {
       return proof;
     }
     const Cell cell = cellAt(current);

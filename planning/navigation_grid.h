@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geometry/collision_checker.h"
+#include "planning/stop_condition.h"
 
 namespace limbic {
 
@@ -28,6 +29,8 @@ struct NavigationGridOptions {
   std::size_t max_expansions = 2'000'000;
   std::size_t max_cells = 20'000'000;  ///< ~13 bytes each; a finer grid is not searched
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// The caller's stop request, checked with the deadline; it ends a search like the deadline.
+  StopCondition stop;
 };
 
 enum class RouteStatus { kFound, kNoRoute, kBudgetExhausted };

@@ -259,7 +259,7 @@ OmplPlanner::OmplPlanner(std::string name, OmplAlgorithm algorithm, const Planne
   effective_params_[kIterationLimitParam] = std::to_string(iteration_limit_);
 }
 
-PlanResult OmplPlanner::solveValid(const PlanningProblem& problem) {
+PlanResult OmplPlanner::solveValid(const PlanningProblem& problem, const StopCondition& stop) {
   const auto started = std::chrono::steady_clock::now();
   const auto elapsed_s = [&started] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -297,9 +297,11 @@ PlanResult OmplPlanner::solveValid(const PlanningProblem& problem) {
   const ob::PlannerTerminationCondition time_up =
       ob::timedPlannerTerminationCondition(problem.time_limit_s);
   const std::uint64_t limit = iteration_limit_;
+  std::atomic<bool> stopped{false};  // PRM* evaluates the condition from two threads
   const ob::PlannerTerminationCondition ptc([&] {
     const std::uint64_t count = ++evaluations;
-    return time_up() || (limit > 0 && count > limit);
+    if (!stopped && stop()) stopped = true;
+    return stopped || time_up() || (limit > 0 && count > limit);
   });
   result.status = toLimbicStatus(planner->solve(ptc));
 
@@ -324,6 +326,8 @@ PlanResult OmplPlanner::solveValid(const PlanningProblem& problem) {
       result.status = PlannerStatus::kApproximateSolution;
     }
   }
+  // A partial tree handed back because the caller stopped the solve is no approximation.
+  if (stopped && !result.success()) result.status = PlannerStatus::kStopped;
   result.stats.iterations = evaluations;
   result.stats.collision_checks = tally.total();
   result.stats.planning_time_s = elapsed_s();

@@ -48,7 +48,7 @@ class OmplPlanner final : public Planner {
   PlannerParams params() const override { return effective_params_; }
 
  private:
-  PlanResult solveValid(const PlanningProblem& problem) override;
+  PlanResult solveValid(const PlanningProblem& problem, const StopCondition& stop) override;
 
   std::string name_;
   OmplAlgorithm algorithm_;

@@ -89,11 +89,11 @@ InvalidProblem::InvalidProblem(ProblemDefect defect)
     : std::invalid_argument(toString(defect.field) + ": " + defect.what),
       defect_(std::move(defect)) {}
 
-PlanResult Planner::solve(const PlanningProblem& problem) {
+PlanResult Planner::solve(const PlanningProblem& problem, const StopCondition& stop) {
   if (std::optional<ProblemDefect> defect = problemDefect(problem)) {
     throw InvalidProblem(std::move(*defect));
   }
-  PlanResult result = solveValid(problem);
+  PlanResult result = solveValid(problem, stop);
   // Every planner promises a finite path, and for a success one from the start to the goal
   // region that the checker accepts.
   assert(std::all_of(result.path.begin(), result.path.end(),

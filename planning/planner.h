@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geometry/collision_checker.h"
+#include "planning/stop_condition.h"
 
 namespace limbic {
 
@@ -25,6 +26,7 @@ enum class PlannerStatus {
   kExactSolution,        ///< path from start to within goal tolerance, every segment checked
   kApproximateSolution,  ///< best effort that stops short of the goal; never a success
   kTimeout,              ///< time or iteration budget spent; any path is partial
+  kStopped,              ///< the caller's StopCondition ended the solve; any path is partial
   kInfeasible,           ///< the planner proved (to its resolution) that no path exists
   /// OMPL called the start or goal invalid. Problems are validated before any planner runs
   /// (problemDefect()), so this means OMPL and the checker disagree.
@@ -96,13 +98,14 @@ class Planner {
   virtual std::string name() const = 0;
   /// Parameters in effect, by name, as they would be given back to the registry.
   virtual PlannerParams params() const = 0;
-  /// Validates the problem (throws InvalidProblem, see problemDefect()) and solves it.
-  /// Deterministic for a given problem.seed.
-  PlanResult solve(const PlanningProblem& problem);
+  /// Validates the problem (throws InvalidProblem, see problemDefect()) and solves it until
+  /// it is solved, its time limit passes or `stop` says so (then kStopped, unless a solution
+  /// was already found). Deterministic for a given problem.seed when `stop` never fires.
+  PlanResult solve(const PlanningProblem& problem, const StopCondition& stop = {});
 
  private:
-  /// Solves a problem that passed problemDefect().
-  virtual PlanResult solveValid(const PlanningProblem& problem) = 0;
+  /// Solves a problem that passed problemDefect(), evaluating `stop` between iterations.
+  virtual PlanResult solveValid(const PlanningProblem& problem, const StopCondition& stop) = 0;
 };
 
 /// Makes planners by name. Each planner family registers its names in one place

@@ -44,6 +44,8 @@ std::string toString(PlannerStatus status) {
       return "approximate_solution";
     case PlannerStatus::kTimeout:
       return "timeout";
+    case PlannerStatus::kStopped:
+      return "stopped";
     case PlannerStatus::kInfeasible:
       return "infeasible";
     case PlannerStatus::kInvalidInput:

@@ -3,10 +3,14 @@
 // turned into a path.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
+#include <thread>
 
 #include "planning/planner.h"
 #include "planning_fixtures.h"
@@ -71,7 +75,44 @@ TEST_P(PlannerContract, AcceptsTheWorldsOwnQuery) {
   EXPECT_NO_THROW(makePlanner(GetParam())->solve(problem));
 }
 
+TEST_P(PlannerContract, AStopRequestEndsTheSolveBeforeItsTimeLimit) {
+  // The sealed goal has no path: without the stop every planner would run to its time limit
+  // (or prove infeasibility); with it each reports kStopped.
+  const auto world = loadWorld("sealed");
+  const PlanningProblem problem = problemFor(world, "", /*time_limit_s=*/600.0);
+  const auto flag = std::make_shared<std::atomic<bool>>(true);
+  EXPECT_EQ(makePlanner(GetParam())->solve(problem, StopCondition::whenSet(flag)).status,
+            PlannerStatus::kStopped);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryPlanner, PlannerContract, ::testing::ValuesIn(plannerNames()));
+
+TEST(StopCondition, CombinesTimeEvaluationsAndAFlag) {
+  EXPECT_FALSE(StopCondition()());
+  const StopCondition twice = StopCondition::afterEvaluations(2);
+  EXPECT_FALSE(twice());
+  EXPECT_FALSE(twice());
+  EXPECT_TRUE(twice());
+  const auto flag = std::make_shared<std::atomic<bool>>(false);
+  const StopCondition either = StopCondition::whenSet(flag) || StopCondition::afterSeconds(600.0);
+  EXPECT_FALSE(either());
+  *flag = true;
+  EXPECT_TRUE(either());
+  EXPECT_TRUE(StopCondition::afterSeconds(0.0)());
+}
+
+TEST(StopCondition, AnotherThreadCancelsARunningPlan) {
+  const auto world = loadWorld("sealed");
+  const PlanningProblem problem = problemFor(world, "", /*time_limit_s=*/600.0);
+  const auto flag = std::make_shared<std::atomic<bool>>(false);
+  std::thread canceller([flag] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    *flag = true;
+  });
+  const PlanResult result = makePlanner("rrtconnect")->solve(problem, StopCondition::whenSet(flag));
+  canceller.join();
+  EXPECT_EQ(result.status, PlannerStatus::kStopped);
+}
 
 TEST(ProblemDefect, StartInsideAnObstacleNamesTheStartAndTheClearance) {
   const auto world = loadWorld("window");
