@@ -5,8 +5,16 @@
 
 #include <assimp/Importer.hpp>
 #include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <istream>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <vector>
 
 namespace limbic {
 
@@ -21,6 +29,183 @@ std::optional<std::string> notARegularFile(const std::string& path) {
 }
 
 namespace {
+
+/// Byte size of a PLY scalar type, or 0 for a name that is none.
+std::size_t plyScalarSize(const std::string& type) {
+  static const std::map<std::string, std::size_t> kSizes = {
+      {"char", 1},  {"uchar", 1},  {"int8", 1},   {"uint8", 1},  {"short", 2},   {"ushort", 2},
+      {"int16", 2}, {"uint16", 2}, {"int", 4},    {"uint", 4},   {"int32", 4},   {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  const auto it = kSizes.find(type);
+  return it == kSizes.end() ? 0 : it->second;
+}
+
+bool plyIntegerType(const std::string& type) {
+  return type != "float" && type != "float32" && type != "double" && type != "float64";
+}
+
+struct PlyProperty {
+  bool list = false;
+  std::size_t size = 0;        ///< scalar size, or a list's item size
+  std::size_t count_size = 0;  ///< a list's count size
+  bool count_signed = false;
+};
+
+struct PlyElement {
+  std::string name;
+  std::uintmax_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+struct PlyHeader {
+  std::string format;
+  std::vector<PlyElement> elements;
+};
+
+/// Parses the header's grammar: a format line, `element <name> <count>`, `property <type>
+/// <name>` or `property list <int type> <type> <name>` after an element, comments, end_header.
+std::optional<std::string> readPlyHeader(std::istream& in, PlyHeader& header) {
+  constexpr std::size_t kMaxHeaderLines = 10'000;
+  std::string line;
+  for (std::size_t n = 1; n <= kMaxHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string keyword, a, b, c, extra;
+    words >> keyword >> a >> b >> c;
+    const bool more = static_cast<bool>(words >> extra);
+    const std::string at = "PLY header line " + std::to_string(n) + ": ";
+    if (n == 1) {
+      if (line != "ply") return at + "expected 'ply'";
+    } else if (keyword == "comment" || keyword == "obj_info") {
+    } else if (keyword == "format") {
+      if ((a != "ascii" && a != "binary_little_endian" && a != "binary_big_endian") || b != "1.0") {
+        return at + "unknown format";
+      }
+      header.format = a;
+    } else if (keyword == "element") {
+      PlyElement element{a, 0, {}};
+      const auto [end, error] = std::from_chars(b.data(), b.data() + b.size(), element.count);
+      if (a.empty() || b.empty() || error != std::errc() || end != b.data() + b.size() || !c.empty()) {
+        return at + "expected 'element <name> <count>'";
+      }
+      header.elements.push_back(element);
+    } else if (keyword == "property") {
+      if (header.elements.empty()) return at + "a property before any element";
+      PlyProperty property;
+      property.list = a == "list";
+      property.size = plyScalarSize(property.list ? c : a);
+      property.count_size = property.list ? plyScalarSize(b) : 0;
+      property.count_signed = property.list && b.front() != 'u';
+      const bool well_formed = property.size > 0 &&
+                               (property.list ? property.count_size > 0 && plyIntegerType(b) && more
+                                              : !b.empty() && c.empty());
+      if (!well_formed) {
+        return at + "expected 'property <type> <name>' or 'property list <int type> <type> <name>'";
+      }
+      header.elements.back().properties.push_back(property);
+    } else if (keyword == "end_header") {
+      if (header.format.empty()) return at + "no format line before end_header";
+      return std::nullopt;
+    } else {
+      return at + "unknown keyword '" + keyword + "'";
+    }
+  }
+  return std::string("PLY header without end_header");
+}
+
+/// Walks an ASCII body token by token: every element instance is complete and every list
+/// count is a non-negative integer whose items follow.
+std::optional<std::string> asciiPlyBodyDefect(std::istream& in, const PlyHeader& header) {
+  std::string token;
+  for (const PlyElement& element : header.elements) {
+    if (element.properties.empty()) continue;
+    for (std::uintmax_t i = 0; i < element.count; ++i) {
+      for (const PlyProperty& property : element.properties) {
+        std::uintmax_t items = 1;
+        if (property.list) {
+          if (!(in >> token)) return "the body ends inside element '" + element.name + "'";
+          const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), items);
+          if (error != std::errc() || end != token.data() + token.size()) {
+            return "a list count '" + token + "' in element '" + element.name + "' is no count";
+          }
+        }
+        for (std::uintmax_t k = 0; k < items; ++k) {
+          if (!(in >> token)) return "the body ends inside element '" + element.name + "'";
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+/// Walks a binary body by its list counts: it must hold every element instance it declares.
+std::optional<std::string> binaryPlyBodyDefect(std::istream& in, const PlyHeader& header,
+                                               std::uintmax_t file_size) {
+  const bool big_endian = header.format == "binary_big_endian";
+  std::uintmax_t at = static_cast<std::uintmax_t>(in.tellg());
+  const auto readCount = [&](const PlyProperty& property) -> std::optional<std::uintmax_t> {
+    unsigned char bytes[4] = {};
+    in.seekg(static_cast<std::streamoff>(at));
+    if (!in.read(reinterpret_cast<char*>(bytes), static_cast<std::streamsize>(property.count_size))) {
+      return std::nullopt;
+    }
+    std::uint32_t value = 0;
+    for (std::size_t k = 0; k < property.count_size; ++k) {
+      const std::size_t byte = big_endian ? k : property.count_size - 1 - k;
+      value = (value << 8) | bytes[byte];
+    }
+    const std::uint32_t sign_bit = 1u << (8 * property.count_size - 1);
+    if (property.count_signed && (value & sign_bit)) return std::nullopt;  // negative
+    return value;
+  };
+  for (const PlyElement& element : header.elements) {
+    if (element.properties.empty()) continue;
+    for (std::uintmax_t i = 0; i < element.count; ++i) {
+      for (const PlyProperty& property : element.properties) {
+        std::uintmax_t bytes = property.size;
+        if (property.list) {
+          const std::optional<std::uintmax_t> items = readCount(property);
+          if (!items) return "a list count in element '" + element.name + "' is missing or negative";
+          at += property.count_size;
+          bytes = *items * property.size;
+        }
+        if (bytes > file_size - std::min(file_size, at)) {
+          return "the binary body ends inside element '" + element.name + "'";
+        }
+        at += bytes;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+/// Why a PLY file must not be given to assimp, or nullopt (also for files that are no PLY).
+/// Debian's assimp 5.2 reads past its buffers (SIGSEGV) on a property of an unknown type or a
+/// list that runs past the data, allocates whatever a list count says, and seeks without end
+/// on a header that never ends; so header and body are walked here first, without reading
+/// the values.
+std::optional<std::string> plyDefect(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string start(200, '\0');
+  in.read(start.data(), static_cast<std::streamsize>(start.size()));
+  start.resize(static_cast<std::size_t>(in.gcount()));
+  std::transform(start.begin(), start.end(), start.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // assimp reads a file as PLY by its extension, or without one when the token "ply" (in any
+  // case) is among its first 200 bytes.
+  const bool ply = extension == ".ply" || start.rfind("ply", 0) == 0 ||
+                   (extension.empty() && start.find("ply") != std::string::npos);
+  if (!ply) return std::nullopt;
+  in.clear();
+  in.seekg(0);
+  PlyHeader header;
+  if (std::optional<std::string> why = readPlyHeader(in, header)) return why;
+  if (header.format == "ascii") return asciiPlyBodyDefect(in, header);
+  return binaryPlyBodyDefect(in, header, std::filesystem::file_size(path));
+}
 
 void requireIndexedFaces(const aiScene& scene, const std::string& path) {
   for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
@@ -41,6 +226,9 @@ void requireIndexedFaces(const aiScene& scene, const std::string& path) {
 
 TriangleMesh loadMeshFile(const std::string& path) {
   if (const std::optional<std::string> why = notARegularFile(path)) {
+    throw MeshLoadError("mesh '" + path + "': " + *why);
+  }
+  if (const std::optional<std::string> why = plyDefect(path)) {
     throw MeshLoadError("mesh '" + path + "': " + *why);
   }
   Assimp::Importer importer;
