@@ -184,27 +184,29 @@ std::optional<std::string> binaryPlyBodyDefect(std::istream& in, const PlyHeader
 /// list that runs past the data, allocates whatever a list count says, and seeks without end
 /// on a header that never ends; so header and body are walked here first, without reading
 /// the values.
-std::optional<std::string> plyDefect(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string start(200, '\0');
-  in.read(start.data(), static_cast<std::streamsize>(start.size()));
-  start.resize(static_cast<std::size_t>(in.gcount()));
-  std::transform(start.begin(), start.end(), start.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+std::string lowercaseExtension(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  // assimp reads a file as PLY by its extension, or without one when the token "ply" (in any
-  // case) is among its first 200 bytes.
-  const bool ply = extension == ".ply" || start.rfind("ply", 0) == 0 ||
-                   (extension.empty() && start.find("ply") != std::string::npos);
-  if (!ply) return std::nullopt;
-  in.clear();
-  in.seekg(0);
+  return extension;
+}
+
+std::optional<std::string> plyDefect(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   PlyHeader header;
   if (std::optional<std::string> why = readPlyHeader(in, header)) return why;
   if (header.format == "ascii") return asciiPlyBodyDefect(in, header);
   return binaryPlyBodyDefect(in, header, std::filesystem::file_size(path));
+}
+
+/// The formats limbic reads, chosen by extension: each reader is fuzzed in CI. Debian's
+/// assimp 5.2 has dozens more, found by content sniffing too, and the fuzzer crashed them
+/// (its OFF reader, say) faster than they could be guarded.
+std::optional<std::string> unsupportedFormat(const std::string& extension) {
+  if (extension == ".obj" || extension == ".stl" || extension == ".ply") return std::nullopt;
+  const std::string what = extension.empty() ? std::string("no file extension")
+                                             : "unsupported format '" + extension + "'";
+  return what + " (limbic reads .obj, .stl and .ply)";
 }
 
 void requireIndexedFaces(const aiScene& scene, const std::string& path) {
@@ -228,9 +230,10 @@ TriangleMesh loadMeshFile(const std::string& path) {
   if (const std::optional<std::string> why = notARegularFile(path)) {
     throw MeshLoadError("mesh '" + path + "': " + *why);
   }
-  if (const std::optional<std::string> why = plyDefect(path)) {
-    throw MeshLoadError("mesh '" + path + "': " + *why);
-  }
+  const std::string extension = lowercaseExtension(path);
+  std::optional<std::string> why = unsupportedFormat(extension);
+  if (!why && extension == ".ply") why = plyDefect(path);
+  if (why) throw MeshLoadError("mesh '" + path + "': " + *why);
   Assimp::Importer importer;
   // Meshes are geometry only: drop points and lines so that only triangles remain.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Mesh files (OBJ, STL, PLY, DAE, ... anything assimp reads) to a TriangleMesh.
+/// Mesh files (.obj, .stl, .ply, read by assimp) to a TriangleMesh.
 
 #include <optional>
 #include <stdexcept>
@@ -21,8 +21,9 @@ class MeshLoadError : public std::runtime_error {
 std::optional<std::string> notARegularFile(const std::string& path);
 
 /// Loads every triangle of every mesh in the file, with the file's node transforms applied
-/// (so a DAE scene graph comes out as one soup in the file's frame). Points and lines are
-/// dropped. Throws MeshLoadError if the file cannot be read, or if the mesh has a vertex that
+/// (one soup in the file's frame). Points and lines are dropped. Only .obj, .stl and .ply
+/// files are read (by extension, in any letter case); a PLY file's header and body are
+/// checked before assimp reads it. Throws MeshLoadError if the file cannot be read, or if the mesh has a vertex that
 /// is not finite or no triangle of non-zero area (see meshDefect()): such a mesh is rejected
 /// whole, never loaded with holes.
 TriangleMesh loadMeshFile(const std::string& path);

@@ -67,6 +67,10 @@ void writeBadFiles(const fs::path& d) {
                                               "face_with_under_3_indices_aborts_in_triangulate.ply",
                 d / "faceless.ply", fs::copy_options::overwrite_existing);
   write("faceless_mesh.yaml", meshWorld("file: faceless.ply"));
+  write("shape.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  write("off_mesh.yaml", meshWorld("file: shape.off"));
+  write("shape", kWall);
+  write("extensionless_mesh.yaml", meshWorld("file: shape"));
   write("garbage_mesh.yaml", meshWorld("file: garbage.stl"));
   write("missing_mesh.yaml", meshWorld("file: nothing_here.obj"));
   write("devnull_mesh.yaml", meshWorld("file: /dev/null"));
@@ -155,6 +159,8 @@ const std::vector<BadInput>& badInputs() {
       {"world_float_overflow_vertex", {"world", "@D/float_overflow_mesh.yaml"}, "vertex 0 (inf"},
       {"world_flat_mesh", {"world", "@D/flat_mesh.yaml"}, "flat_mesh.yaml: obstacles[0].mesh.file: mesh '"},
       {"world_mesh_without_faces", {"world", "@D/no_faces_mesh.yaml"}, "no_faces_mesh.yaml: obstacles[0].mesh.file"},
+      {"world_mesh_format_not_read", {"world", "@D/off_mesh.yaml"}, "unsupported format '.off' (limbic reads .obj, .stl and .ply)"},
+      {"world_mesh_without_extension", {"world", "@D/extensionless_mesh.yaml"}, "no file extension (limbic reads .obj, .stl and .ply)"},
       {"world_face_without_indices", {"world", "@D/faceless_mesh.yaml"}, "face 2 of part 0 has no valid vertex indices"},
       {"world_garbage_mesh", {"world", "@D/garbage_mesh.yaml"}, "garbage_mesh.yaml: obstacles[0].mesh.file"},
       {"world_missing_mesh", {"world", "@D/missing_mesh.yaml"}, "nothing_here.obj': no such file"},

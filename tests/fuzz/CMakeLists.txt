@@ -91,20 +91,12 @@ limbic_add_fuzzer(fuzz_world SOURCES fuzz_world.cpp
                   SEEDS ${_shipped_worlds} ${_extra_worlds}
                   DICT ${CMAKE_CURRENT_SOURCE_DIR}/world.dict)
 
-# One mesh target per file type assimp is told by the extension, and one ("any") where it
-# must recognise the content itself.
-file(GLOB _extra_meshes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*)
-foreach(ext obj stl ply any)
-  if(ext STREQUAL "any")
-    file(GLOB seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/meshes/*)
-    set(seeds ${seeds} ${_extra_meshes})
-    set(suffix "")
-  else()
-    file(GLOB seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/meshes/*.${ext}
-                                      ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*.${ext})
-    set(suffix ".${ext}")
-  endif()
+# One mesh target per file type limbic reads; the extension picks assimp's reader (limbic
+# refuses files of any other extension before assimp sees them).
+foreach(ext obj stl ply)
+  file(GLOB seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/meshes/*.${ext}
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*.${ext})
   limbic_add_fuzzer(fuzz_mesh_${ext} SOURCES fuzz_mesh_loader.cpp SEEDS ${seeds}
                     DICT ${CMAKE_CURRENT_SOURCE_DIR}/mesh.dict
-                    DEFINITIONS LIMBIC_FUZZ_MESH_EXTENSION="${suffix}")
+                    DEFINITIONS LIMBIC_FUZZ_MESH_EXTENSION=".${ext}")
 endforeach()

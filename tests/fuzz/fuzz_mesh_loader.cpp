@@ -1,6 +1,6 @@
 // libFuzzer target: limbic::loadMeshFile (assimp) on arbitrary bytes.
-// The bytes are written to "mesh<LIMBIC_FUZZ_MESH_EXTENSION>"; assimp chooses its importer by
-// that extension (obj, stl, ply, ...), or by content sniffing when the extension is empty.
+// The bytes are written to "mesh<LIMBIC_FUZZ_MESH_EXTENSION>"; that extension (.obj, .stl,
+// .ply: the formats limbic reads) chooses assimp's importer.
 // Expected rejection: limbic::MeshLoadError. Anything else is a finding: a sanitizer report,
 // another exception (std::terminate), a hang or a mesh that breaks TriangleMesh's invariant.
 #include <cstddef>
