@@ -1,7 +1,8 @@
 #!/bin/sh
 # Regenerates everything README.md quotes, from the repository root after building:
 #   results/regenerate.sh [path/to/limbic]
-# control/  the seed's chapter-2 scenarios, BELBIC vs the Ceres-fitted PID (a few seconds)
+# control/  the seed's chapter-2 scenarios, BELBIC vs the Ceres-fitted PID (a few seconds;
+#           the per-step trajectory.csv files are regenerated, not committed)
 # codesign/ the co-design demo (the README's main command) in the moving-obstacle world
 # compare/  the seed's Table 6.2, measured: every planner on every static world (~6 minutes)
 set -eu
