@@ -79,11 +79,31 @@ void writeScenarioPage(std::vector<SceneFlight> flights, const std::string& titl
   writeScenePageReported(scene, file);
 }
 
+/// A controller as flown: `bel+warm` is BELBIC after one training flight (the square), which
+/// keeps what it learned; every other name starts reset.
+struct FlownController {
+  std::string label;  ///< the requested name, "+warm" included
+  std::unique_ptr<Controller> controller;
+  bool warm = false;
+};
+
+constexpr const char* kWarmSuffix = "+warm";
+
+std::string baseName(const std::string& label) {
+  const std::string suffix = kWarmSuffix;
+  const bool warm = label.size() > suffix.size() && label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return warm ? label.substr(0, label.size() - suffix.size()) : label;
+}
+
 /// One controller per requested name: the gains file that names it, else the shipped default.
-std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& options,
-                                                         const QuadrotorParams& nominal) {
-  const std::vector<std::string> names = distinctNames(options.controllers, "--controller");
-  for (const std::string& name : names) requireRegisteredController(name, "--controller");
+std::vector<FlownController> makeControllers(const FlyOptions& options, const QuadrotorParams& nominal,
+                                             const RunOptions& run) {
+  const std::vector<std::string> labels = distinctNames(options.controllers, "--controller");
+  std::vector<std::string> names;
+  for (const std::string& label : labels) {
+    names.push_back(baseName(label));
+    requireRegisteredController(names.back(), "--controller");
+  }
   std::map<std::string, ControllerGains> gains_by_name;
   for (const std::string& path : options.gains_files) {
     ControllerGains gains = loadControllerGains(path);
@@ -96,11 +116,15 @@ std::vector<std::unique_ptr<Controller>> makeControllers(const FlyOptions& optio
                                   gains.controller + "'");
     }
   }
-  std::vector<std::unique_ptr<Controller>> controllers;
-  for (const std::string& name : names) {
-    const auto file = gains_by_name.find(name);
-    controllers.push_back(
-        makeController(file != gains_by_name.end() ? file->second : defaultControllerGains(name), nominal));
+  const Scenario training_flight = makeScenarios("square", nominal).front();
+  std::vector<FlownController> controllers;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const auto file = gains_by_name.find(names[i]);
+    auto controller =
+        makeController(file != gains_by_name.end() ? file->second : defaultControllerGains(names[i]), nominal);
+    const bool warm = labels[i] != names[i];
+    if (warm) controller = warmedUp(*controller, training_flight, nominal, run);
+    controllers.push_back({labels[i], std::move(controller), warm});
   }
   return controllers;
 }
@@ -111,16 +135,39 @@ RotorModel parseRotorModel(const std::string& name) {
   throw std::invalid_argument("--rotor-model: unknown model '" + name + "' (known: dc|first-order)");
 }
 
-std::vector<Scenario> requestedScenarios(const std::string& name) {
-  if (name.empty()) throw std::invalid_argument("fly: --scenario is required (takeoff|square|disturbance|uncertainty|all)");
-  std::vector<Scenario> scenarios;
+std::string knownScenarios() {
+  std::string known;
+  for (const std::string& name : scenarioGroupNames()) known += (known.empty() ? "" : "|") + name;
+  for (const std::string& name : scenarioNames()) known += "|" + name;
+  return known;
+}
+
+std::string knownControllers() {
+  std::string known;
+  for (const std::string& name : controllerNames()) known += (known.empty() ? "" : "|") + name;
+  return known;
+}
+
+/// The comma-separated --scenario list, each item a scenario or a group of them.
+std::vector<Scenario> requestedScenarios(const std::string& list, const QuadrotorParams& nominal, std::uint64_t seed) {
+  if (list.empty()) throw std::invalid_argument("fly: --scenario is required (" + knownScenarios() + ")");
+  const std::vector<std::string> groups = scenarioGroupNames();
   const std::vector<std::string> known = scenarioNames();
-  if (name != "all" && std::find(known.begin(), known.end(), name) == known.end()) {
-    throw std::invalid_argument("--scenario: unknown scenario '" + name +
-                                "' (known: takeoff|square|disturbance|uncertainty|all)");
+  std::vector<std::string> names;
+  for (const std::string& item : distinctNames(list, "--scenario")) {
+    const bool group = std::find(groups.begin(), groups.end(), item) != groups.end();
+    if (!group && std::find(known.begin(), known.end(), item) == known.end()) {
+      throw std::invalid_argument("--scenario: unknown scenario '" + item + "' (known: " + knownScenarios() + ")");
+    }
+    for (const std::string& name : group ? scenarioGroup(item) : std::vector<std::string>{item}) {
+      if (std::find(names.begin(), names.end(), name) != names.end())
+        throw std::invalid_argument("--scenario: '" + name + "' requested twice");
+      names.push_back(name);
+    }
   }
-  for (const std::string& each : name == "all" ? scenarioNames() : std::vector<std::string>{name}) {
-    for (Scenario& s : makeScenarios(each)) scenarios.push_back(std::move(s));
+  std::vector<Scenario> scenarios;
+  for (const std::string& name : names) {
+    for (Scenario& s : makeScenarios(name, nominal, seed)) scenarios.push_back(std::move(s));
   }
   return scenarios;
 }
@@ -224,9 +271,17 @@ nlohmann::json summaryJson(const FlightResult& result) {
           {"rmse_position_m", jsonNumber(m.rmse_position_m)},
           {"max_position_error_m", jsonNumber(m.max_position_error_m)},
           {"max_attitude_deg", jsonNumber(m.max_attitude_deg)},
-          {"overshoot_z_m", jsonNumber(m.overshoot_z_m)},
+          {"max_tilt_deg", jsonNumber(m.max_tilt_deg)},
+          {"overshoot_m", jsonNumber(m.overshoot_m)},
           {"settling_time_s", jsonNumber(m.settling_time_s)},
+          {"steady_offset_m", jsonNumber(m.steady_offset_m)},
           {"control_effort", jsonNumber(m.control_effort)},
+          {"effort_deviation_u1_n2s", jsonNumber(m.effort_deviation[0])},
+          {"effort_deviation_u2_n2m2s", jsonNumber(m.effort_deviation[1])},
+          {"effort_deviation_u3_n2m2s", jsonNumber(m.effort_deviation[2])},
+          {"effort_deviation_u4_n2m2s", jsonNumber(m.effort_deviation[3])},
+          {"rotor_saturation_s", jsonNumber(m.rotor_saturation_s)},
+          {"learning_rate_violations", m.learning_rate_violations},
           {"energy_j", jsonNumber(m.energy_j)},
           {"sim_steps", m.sim_steps},
           {"flight_time_s", jsonNumber(m.flight_time_s)}};
@@ -245,31 +300,38 @@ void writeComparisonTable(const std::vector<FlightResult>& results, const fs::pa
   std::ofstream md(dir / "table.md");
   if (!csv || !md) throw std::runtime_error("cannot write the comparison table in " + dir.string());
   csv << "scenario,controller,stable,diverged,diverged_at_s,rmse_position_m,max_position_error_m,max_attitude_deg,"
-         "overshoot_z_m,settling_time_s,control_effort,energy_j,sim_steps\n";
-  md << "| scenario | controller | stable | diverged at [s] | RMSE pos [m] | max pos err [m] | max attitude [deg] | "
-        "overshoot z [m] | settling [s] | effort ∫ΣU² dt | energy [J] | sim steps |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "max_tilt_deg,overshoot_m,settling_time_s,steady_offset_m,control_effort,effort_deviation_u1_n2s,"
+         "effort_deviation_u2_n2m2s,effort_deviation_u3_n2m2s,effort_deviation_u4_n2m2s,rotor_saturation_s,"
+         "learning_rate_violations,energy_j,sim_steps\n";
+  md << "| scenario | controller | stable | diverged at [s] | RMSE pos [m] | max pos err [m] | max tilt [deg] | "
+        "overshoot [m] | settling [s] | steady offset [m] | ∫(U1−mg)² dt [N²·s] | ∫ΣU2..4² dt [(N·m)²·s] | "
+        "rotor saturation [s] | Theorem-1 violations [steps] | energy [J] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FlightResult& r : results) {
     const FlightMetrics& m = r.metrics;
     rows.push_back(summaryJson(r));
     csv << r.scenario << ',' << r.controller << ',' << (m.stable ? "true" : "false") << ','
         << (m.diverged ? "true" : "false") << ',' << csvNumber(m.diverged_at_s) << ','
         << csvNumber(m.rmse_position_m) << ',' << csvNumber(m.max_position_error_m) << ','
-        << csvNumber(m.max_attitude_deg) << ',' << csvNumber(m.overshoot_z_m) << ','
-        << csvNumber(m.settling_time_s) << ',' << csvNumber(m.control_effort) << ',' << csvNumber(m.energy_j)
-        << ',' << m.sim_steps << '\n';
+        << csvNumber(m.max_attitude_deg) << ',' << csvNumber(m.max_tilt_deg) << ',' << csvNumber(m.overshoot_m) << ','
+        << csvNumber(m.settling_time_s) << ',' << csvNumber(m.steady_offset_m) << ',' << csvNumber(m.control_effort);
+    for (int i = 0; i < 4; ++i) csv << ',' << csvNumber(m.effort_deviation[i]);
+    csv << ',' << csvNumber(m.rotor_saturation_s) << ',' << m.learning_rate_violations << ','
+        << csvNumber(m.energy_j) << ',' << m.sim_steps << '\n';
     md << "| " << r.scenario << " | " << r.controller << " | " << (m.stable ? "yes" : "no") << " | "
        << textNumber(m.diverged_at_s, 2) << " | " << textNumber(m.rmse_position_m, 4) << " | "
-       << textNumber(m.max_position_error_m, 4) << " | " << textNumber(m.max_attitude_deg, 2) << " | "
-       << textNumber(m.overshoot_z_m, 4) << " | " << textNumber(m.settling_time_s, 2) << " | "
-       << textNumber(m.control_effort, 1) << " | " << textNumber(m.energy_j, 1) << " | " << m.sim_steps << " |\n";
+       << textNumber(m.max_position_error_m, 4) << " | " << textNumber(m.max_tilt_deg, 2) << " | "
+       << textNumber(m.overshoot_m, 4) << " | " << textNumber(m.settling_time_s, 2) << " | "
+       << textNumber(m.steady_offset_m, 4) << " | " << textNumber(m.effort_deviation[0], 2) << " | "
+       << textNumber(m.effort_deviation.tail<3>().sum(), 4) << " | " << textNumber(m.rotor_saturation_s, 2) << " | "
+       << m.learning_rate_violations << " | " << textNumber(m.energy_j, 1) << " |\n";
   }
   writeJson(withProvenance({{"rows", rows}}), dir / "table.json");
 }
 
 void printSummaryLine(const FlightResult& r) {
   const FlightMetrics& m = r.metrics;
-  std::cout << std::left << std::setw(20) << r.scenario << std::setw(5) << r.controller
+  std::cout << std::left << std::setw(20) << r.scenario << std::setw(14) << r.controller
             << (m.stable ? " stable  " : m.diverged ? " DIVERGED" : " UNSTABLE") << "  rmse " << textNumber(m.rmse_position_m, 4)
             << " m  max err " << textNumber(m.max_position_error_m, 4) << " m  max att "
             << textNumber(m.max_attitude_deg, 2) << " deg  settle " << textNumber(m.settling_time_s, 2)
@@ -280,9 +342,16 @@ int runFly(const FlyOptions& options) {
   const std::string params_path =
       options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file;
   const QuadrotorParams nominal = loadQuadrotorParams(params_path);
-  const auto controllers = makeControllers(options, nominal);
   const SimulationConfig simulation = simulationConfig(options);
+  RunOptions run;
+  run.simulation = simulation;
+  auto flown = makeControllers(options, nominal, run);
   if (!options.world.empty()) {
+    std::vector<std::unique_ptr<Controller>> controllers;
+    for (FlownController& c : flown) {
+      if (c.warm) throw std::invalid_argument("--controller: '" + c.label + "': warm starts apply to --scenario flights");
+      controllers.push_back(std::move(c.controller));
+    }
     if (!options.scenario.empty())
       throw std::invalid_argument("fly: give either a WORLD (co-design) or --scenario, not both");
     if (options.condition_flags)
@@ -297,30 +366,30 @@ int runFly(const FlyOptions& options) {
     throw std::invalid_argument(
         "fly: --query, --planner, --flight-limit and --safety-margin need a WORLD; --scenario "
         "flights do not plan");
-  std::vector<Scenario> scenarios = requestedScenarios(options.scenario);
+  std::vector<Scenario> scenarios = requestedScenarios(options.scenario, nominal, options.seed);
   for (Scenario& scenario : scenarios) applyConditions(options, scenario);
-  RunOptions run;
-  run.simulation = simulation;
 
   const fs::path out_dir(options.out_dir);
   const std::string html_file = htmlFile(options, false);
   if (!html_file.empty()) prepareHtmlFile(html_file, "--html");
   prepareOutDir(options.out_dir);
   std::vector<SceneFlight> scene_flights;
-  const bool flat = scenarios.size() == 1 && controllers.size() == 1;
+  const bool flat = scenarios.size() == 1 && flown.size() == 1;
   std::vector<FlightResult> results;
   for (const Scenario& scenario : scenarios) {
     const fs::path scenario_dir = flat ? out_dir : out_dir / scenario.name;
     std::vector<std::string> plot_args = {"--out-dir", scenario_dir.string(), "--title", scenario.name};
-    for (const auto& controller : controllers) {
-      FlightResult result = runScenario(scenario, *controller, nominal, run);
-      const fs::path run_dir = flat ? out_dir : scenario_dir / controller->name();
+    for (const FlownController& c : flown) {
+      run.warm = c.warm;
+      FlightResult result = runScenario(scenario, *c.controller, nominal, run);
+      result.controller = c.label;
+      const fs::path run_dir = flat ? out_dir : scenario_dir / c.label;
       createRunDir(run_dir);
       writeTrajectoryCsv(result, run_dir / "trajectory.csv");
       nlohmann::json summary = summaryJson(result);
       summary["conditions"] = conditionsJson(scenario);
       writeJson(withProvenance(summary), run_dir / "summary.json");
-      plot_args.push_back(controller->name() + "=" + (run_dir / "trajectory.csv").string());
+      plot_args.push_back(c.label + "=" + (run_dir / "trajectory.csv").string());
       printSummaryLine(result);
       if (result.metrics.diverged) {
         reportDivergence("fly", result.scenario + "/" + result.controller, result.metrics.diverged_at_s,
@@ -328,7 +397,7 @@ int runFly(const FlyOptions& options) {
       }
       if (!html_file.empty()) {
         scene_flights.push_back(scenarioSceneFlight(result, nominal.arm_length_m));
-        if (!flat) scene_flights.back().name = scenario.name + "/" + controller->name();
+        if (!flat) scene_flights.back().name = scenario.name + "/" + c.label;
       }
       result.log.clear();
       results.push_back(std::move(result));
@@ -370,14 +439,17 @@ void addFlyCommand(CLI::App& root, int& exit_code) {
                   "Co-design: the margin the online planner keeps around the body for tracking "
                   "errors, m, 0 to 1; start and goal must have it")
       ->capture_default_str();
-  fly->add_option("--scenario", options->scenario, "takeoff|square|disturbance|uncertainty|all");
-  fly->add_option("--controller", options->controllers, "Comma-separated controller names (bel,pid)")
+  fly->add_option("--scenario", options->scenario,
+                  "Comma-separated scenarios or groups: " + knownScenarios());
+  fly->add_option("--controller", options->controllers,
+                  "Comma-separated controller names (" + knownControllers() +
+                      "); NAME+warm flies NAME after one training square, keeping what it learned")
       ->capture_default_str();
   fly->add_option("--gains", options->gains_files, "Gains YAML (its 'controller' key says whose); repeatable")
       ->check(nonEmpty());
   fly->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)")
       ->check(nonEmpty());
-  addSeedOption(fly, options->seed, "Sensor-noise seed, an integer >= 0");
+  addSeedOption(fly, options->seed, "Sensor-noise and Monte-Carlo seed, an integer >= 0");
   fly->add_option("--out", options->out_dir, "Output directory")->capture_default_str();
   fly->add_option("--physics-rate", options->physics_rate_hz,
                   "RK4 rate [Hz], an integer multiple of the control rate, at most 100000")

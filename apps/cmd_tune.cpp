@@ -66,11 +66,11 @@ ControllerGains initialGains(const TuneOptions& o) {
   return gains;
 }
 
-std::vector<Scenario> tuningScenarios(const std::vector<std::string>& names) {
+std::vector<Scenario> tuningScenarios(const std::vector<std::string>& names, const QuadrotorParams& nominal) {
   std::vector<Scenario> scenarios;
   for (const std::string& name : names) {
     try {
-      for (Scenario& s : makeScenarios(name)) scenarios.push_back(std::move(s));
+      for (Scenario& s : makeScenarios(name, nominal)) scenarios.push_back(std::move(s));
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("--scenario: ") + e.what());
     }
@@ -103,9 +103,25 @@ void validateNumbers(const TuneOptions& o) {
 /// The header that documents a controller's gains schema.
 std::string schemaHeader(const std::string& controller) {
   static const std::map<std::string, std::string> headers = {
-      {"bel", "belbic_controller.h"}, {"pid", "pid_controller.h"}, {"se3", "geometric_controller.h"}};
+      {"bel", "belbic_controller.h"}, {"belbic_pid_es", "belbic_controller.h"}, {"pid", "pid_controller.h"}, {"se3", "geometric_controller.h"}};
   const auto it = headers.find(controller);
   return it != headers.end() ? it->second : "controller.h";
+}
+
+/// The protocol and outcome of this fit, as the gains file's `fit` section records it.
+FitRecord fitRecord(const GainTuningResult& r, const TuneOptions& o) {
+  FitRecord fit;
+  fit.scenarios = o.scenarios;
+  fit.max_iterations = o.max_iterations;
+  fit.effort_weight = o.effort_weight;
+  fit.relative_step = o.relative_step;
+  fit.init = o.init_file.empty() ? "control/config/" + o.controller + "_gains.yaml" : o.init_file;
+  fit.fixed = o.fixed_gains;
+  fit.iterations = r.iterations;
+  fit.termination = r.termination;
+  fit.initial_cost = r.initial.cost;
+  fit.final_cost = r.final.cost;
+  return fit;
 }
 
 /// The fitted gains under a header saying how they were made. The starting file's YAML with the
@@ -119,8 +135,10 @@ void writeGainsFile(const GainTuningResult& r, const TuneOptions& o) {
       << " -> " << r.final.cost << ", RMSE " << r.initial.rmse_m << " -> " << r.final.rmse_m << " m, "
       << r.iterations << " iterations, " << r.termination << ".\n"
       << "# Schema: control/" << schemaHeader(o.controller)
-      << ". Reproduce from the repository root with:\n#   " << commandLine(o) << "\n"
-      << r.final_gains.gains << "\n";
+      << ". Reproduce from the repository root with:\n#   " << commandLine(o) << "\n";
+  YAML::Node gains = YAML::Clone(r.final_gains.gains);
+  gains["fit"] = fitRecord(r, o).toYaml();
+  out << gains << "\n";
 }
 
 nlohmann::json gainsJson(const std::vector<TunableGain>& tunables, const std::vector<double>& values) {
@@ -208,7 +226,7 @@ int runTune(TuneOptions options) {
   const QuadrotorParams nominal = loadQuadrotorParams(
       options.params_file.empty() ? yaml_fields::defaultConfigPath("os4_params.yaml") : options.params_file);
   const ControllerGains initial = initialGains(options);
-  const std::vector<Scenario> scenarios = tuningScenarios(options.scenarios);
+  const std::vector<Scenario> scenarios = tuningScenarios(options.scenarios, nominal);
   GainTuningOptions tuning;
   try {
     tuning.tunables = withoutGains(defaultTunableGains(options.controller), options.fixed_gains);
@@ -238,7 +256,7 @@ void addTuneCommand(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* tune = root.add_subcommand(
       "tune", "Fit controller gains to simulated maneuvers by nonlinear least squares (Ceres)");
-  tune->add_option("--controller", options->controller, "Controller whose gains to fit (pid|bel)")->required();
+  tune->add_option("--controller", options->controller, "Controller whose gains to fit (bel|belbic_pid_es|pid|se3)")->required();
   tune->add_option("--scenario", options->scenarios, "Comma-separated maneuvers fitted together (takeoff,square,...)")
       ->required();
   tune->add_option("--params", options->params_file, "Quadrotor parameter YAML (default: control/config/os4_params.yaml)")

@@ -15,20 +15,25 @@ double weighted(const Eigen::Vector3d& gains, const ErrorTerms& e) {
 }
 }  // namespace
 
-BelbicGains BelbicGains::fromYaml(const YAML::Node& root, const std::string& where) {
+BelbicGains BelbicGains::fromYaml(const YAML::Node& root, const std::string& where, EmotionalSignal signal) {
   namespace yf = yaml_fields;
   requireCascadeSections(root, where);
   BelbicGains g;
+  g.emotional_signal = signal;
+  const bool effort = signal == EmotionalSignal::kEffortPenalised;
+  std::vector<std::string> axis_keys = {"k1", "k2", "k3", "k4", "k5", "k6", "kv", "kw", "integral_limit"};
+  if (effort) axis_keys.push_back("k7");
   g.position_xy = PositionLoopGains::fromYaml(yf::section(root, "position_xy", where), where + ": position_xy");
   for (int i = 0; i < 4; ++i) {
     const std::string axis_where = where + ": " + kInnerAxisNames[i];
     const YAML::Node node = yf::section(root, kInnerAxisNames[i], where);
-    yf::requireKnownKeys(node, {"k1", "k2", "k3", "k4", "k5", "k6", "kv", "kw", "integral_limit"}, axis_where);
+    yf::requireKnownKeys(node, axis_keys, axis_where);
     BelbicAxisGains& axis = g.axes[i];
     for (int k = 0; k < 3; ++k) {
       axis.si_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 1), axis_where);
       axis.es_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 4), axis_where);
     }
+    if (effort) axis.effort_weight = yf::nonNegative(node, "k7", axis_where);
     axis.rates = {yf::nonNegative(node, "kv", axis_where), yf::nonNegative(node, "kw", axis_where)};
     axis.integral_limit = yf::nonNegative(node, "integral_limit", axis_where);
   }
@@ -46,12 +51,17 @@ YAML::Node BelbicGains::toYaml() const {
     for (int k = 0; k < 3; ++k) {
       node["k" + std::to_string(k + 4)] = axes[i].es_gains[k];
     }
+    if (emotional_signal == EmotionalSignal::kEffortPenalised) node["k7"] = axes[i].effort_weight;
     node["kv"] = axes[i].rates.amygdala;
     node["kw"] = axes[i].rates.orbitofrontal;
     node["integral_limit"] = axes[i].integral_limit;
     root[kInnerAxisNames[i]] = node;
   }
   return root;
+}
+
+std::string BelbicGains::controllerName() const {
+  return emotional_signal == EmotionalSignal::kPidTerms ? "belbic_pid_es" : "bel";
 }
 
 BelbicController::BelbicController(const BelbicGains& gains, const QuadrotorParams& nominal)
@@ -63,8 +73,19 @@ BelbicController::BelbicController(const BelbicGains& gains, const QuadrotorPara
              BelUnit<1>(gains.axes[2].rates), BelUnit<1>(gains.axes[3].rates)} {}
 
 void BelbicController::reset() {
-  errors_.reset();
+  startFlight();
   for (BelUnit<1>& unit : units_) unit.reset();
+}
+
+void BelbicController::startFlight() {
+  errors_.reset();
+  last_output_.setZero();
+}
+
+std::uint64_t BelbicController::learningRateViolations() const {
+  std::uint64_t violations = 0;
+  for (const BelUnit<1>& unit : units_) violations += unit.learningRateViolations();
+  return violations;
 }
 
 ControlInput BelbicController::compute(const ReferenceSample& reference, const QuadrotorState& measured,
@@ -73,9 +94,11 @@ ControlInput BelbicController::compute(const ReferenceSample& reference, const Q
   ControlInput u;
   for (int i = 0; i < 4; ++i) {
     const double sensory_input = weighted(gains_.axes[i].si_gains, e.axis[i]);   // eq. 2.16
-    const double emotional_signal = weighted(gains_.axes[i].es_gains, e.axis[i]);  // eq. 2.17
-    u[i] = units_[i].step(sensory_input, emotional_signal);                        // eq. 2.18
+    const double emotional_signal = weighted(gains_.axes[i].es_gains, e.axis[i]) -  // eq. 2.17
+                                    gains_.axes[i].effort_weight * last_output_[i];  // eq. 2.15's u
+    u[i] = units_[i].step(sensory_input, emotional_signal);                          // eq. 2.18
   }
+  last_output_ = u;
   u[0] = collectiveThrust(u[0], reference, measured, nominal_mass_kg_, gravity_mps2_);
   return u;
 }

@@ -1,29 +1,29 @@
 #pragma once
 /// \file
 /// BELBIC, Algorithm 1 of the seed: one single-input BEL unit per control input U1..U4 with
-///   SI_l = K_l1·e + K_l2·∫e + K_l3·ė     (eq. 2.16)
-///   ES_l = K_l4·e + K_l5·∫e + K_l6·ė     (eq. 2.17)
-///   U_l  = MO_l                           (eq. 2.18; U1 adds the hover feed-forward and tilt
-///                                          compensation of the shared cascade)
+///   SI_l = K_l1·e + K_l2·∫e + K_l3·ė                       (eq. 2.16)
+///   ES_l = K_l4·e + K_l5·∫e + K_l6·ė − K_l7·MO_l(k−1)       (eq. 2.15 with the effort u; "bel")
+///   ES_l = K_l4·e + K_l5·∫e + K_l6·ė                        (eq. 2.17; "belbic_pid_es")
+///   U_l  = MO_l                                            (eq. 2.18; U1 adds the hover
+///                                                           feed-forward and tilt compensation
+///                                                           of the shared cascade)
 /// With one input per unit the thalamic path sees max SI = SI and learns alongside the amygdala.
 /// X/Y are reached through the attitude: the outer loop is not BEL but the same PID-plus-
 /// acceleration-feed-forward loop the PID controller uses (cascade.h, its own gains here); it
-/// turns X/Y errors into the desired roll and pitch that the roll/pitch BEL units track. Its
-/// integral term holds position against a steady wind.
+/// turns X/Y errors into the desired roll and pitch that the roll/pitch BEL units track.
 ///
-/// Behaviour to expect (seed eq. 2.19: after learning MO = ES): with the shipped (hand-set) gains
-/// the ES law is the hand-tuned PID's law (pid_handset_gains.yaml; the default PID is a Ceres
-/// refit of it), so a learned BELBIC flies like that PID, and the difference lies in
-/// learning. Each update contracts by K·SI² (Theorem 1), so a unit learns fast from large errors
-/// and slowly from small ones: after the disturbance scenario the roll and pitch units have
-/// reached their target gain (V + V_th − W ≈ 1.0-1.1), the altitude unit ≈ 0.5 and the yaw unit
-/// ≈ 0.1. A 2 N·m pitch kick in the first hover, before the pitch unit has learned, peaks at 22.5°
-/// against the PID's 13.4° (both recover within 1° in under 1.4 s).
+/// Why two emotional signals. With eq. 2.17 and SI gains equal to the ES gains, learning drives
+/// MO to ES (eq. 2.19), so BELBIC becomes the PID of its ES gains reached with a learning lag: it
+/// can only lose to that PID. The seed's eq. 2.15 lets ES weigh the control effort ("to reduce
+/// the energy expense"); "bel" does so with its last output, so learning settles where
+/// MO = (K4·e + K5·∫e + K6·ė)/(1 + K7) would hold for a steady error, and SI (its own gains)
+/// sets the direction the single learned weight can express. "belbic_pid_es" keeps eq. 2.17 as
+/// the ablation.
 ///
-/// Gains schema (control/config/bel_gains.yaml):
-///   controller: bel
+/// Gains schema (control/config/bel_gains.yaml, belbic_pid_es_gains.yaml):
+///   controller: bel | belbic_pid_es
 ///   position_xy: {kp, ki, kd, integral_limit_ms, max_tilt_deg}
-///   altitude|roll|pitch|yaw: {k1, k2, k3, k4, k5, k6, kv, kw, integral_limit}
+///   altitude|roll|pitch|yaw: {k1, k2, k3, k4, k5, k6, [k7: bel only], kv, kw, integral_limit}
 
 #include "control/bel_unit.h"
 #include "control/cascade.h"
@@ -31,27 +31,40 @@
 
 namespace limbic {
 
+/// Which emotional signal the BEL units learn from (see the file comment).
+enum class EmotionalSignal {
+  kEffortPenalised,  ///< eq. 2.15: tracking terms less K_l7 times the last output ("bel")
+  kPidTerms,         ///< eq. 2.17: the tracking terms only ("belbic_pid_es")
+};
+
 struct BelbicAxisGains {
   Eigen::Vector3d si_gains = Eigen::Vector3d::Zero();  ///< K_l1..K_l3 on (e, ∫e, ė)
   Eigen::Vector3d es_gains = Eigen::Vector3d::Zero();  ///< K_l4..K_l6 on (e, ∫e, ė)
+  double effort_weight = 0.0;                          ///< K_l7 (kEffortPenalised only)
   BelLearningRates rates;                              ///< K_v, K_w
   double integral_limit = 0.0;                         ///< bound on |∫e|
 };
 
 struct BelbicGains {
+  EmotionalSignal emotional_signal = EmotionalSignal::kEffortPenalised;
   PositionLoopGains position_xy;
   BelbicAxisGains axes[4];  ///< altitude, roll, pitch, yaw
 
-  static BelbicGains fromYaml(const YAML::Node& root, const std::string& where);
+  /// k7 is required with kEffortPenalised and refused with kPidTerms.
+  static BelbicGains fromYaml(const YAML::Node& root, const std::string& where, EmotionalSignal signal);
   YAML::Node toYaml() const;
+  /// The registry name of the controller these gains make.
+  std::string controllerName() const;
 };
 
 class BelbicController final : public Controller {
  public:
   BelbicController(const BelbicGains& gains, const QuadrotorParams& nominal);
 
-  std::string name() const override { return "bel"; }
+  std::string name() const override { return gains_.controllerName(); }
   void reset() override;
+  void startFlight() override;
+  std::uint64_t learningRateViolations() const override;
   ControlInput compute(const ReferenceSample& reference, const QuadrotorState& measured,
                        double dt_s) override;
   YAML::Node gainsYaml() const override { return gains_.toYaml(); }
@@ -67,6 +80,7 @@ class BelbicController final : public Controller {
   double gravity_mps2_;
   CascadeErrors errors_;
   BelUnit<1> units_[4];
+  ControlInput last_output_ = ControlInput::Zero();  ///< MO_l of the last step, for eq. 2.15
 };
 
 }  // namespace limbic

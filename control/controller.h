@@ -11,8 +11,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,12 @@ class Controller {
   virtual std::string name() const = 0;
   /// Clears integrators and learned weights: the state of a controller that never ran.
   virtual void reset() = 0;
+  /// Clears what belongs to one flight (integrators) and keeps what was learned, for a warm
+  /// start; a controller that learns nothing just resets.
+  virtual void startFlight() { reset(); }
+  /// Control steps so far whose learning broke the controller's convergence condition (BELBIC:
+  /// Theorem 1, summed over its units); 0 for controllers that do not learn.
+  virtual std::uint64_t learningRateViolations() const { return 0; }
   /// Desired U1..U4 for one control period of `dt_s`. Allocation-free.
   virtual ControlInput compute(const ReferenceSample& reference, const QuadrotorState& measured,
                                double dt_s) = 0;
@@ -54,11 +62,29 @@ std::unique_ptr<Controller> makeController(const std::string& name, const YAML::
                                            const QuadrotorParams& nominal,
                                            const std::string& where = "gains");
 
+/// How a fitted gains file was made (its optional `fit` section, written by `limbic tune`),
+/// so the tuning protocol of every shipped controller can be read back and compared.
+struct FitRecord {
+  std::vector<std::string> scenarios;  ///< the training set
+  int max_iterations = 0;              ///< the solver budget
+  double effort_weight = 0.0;
+  double relative_step = 0.0;
+  std::string init;                    ///< the starting gains file
+  std::vector<std::string> fixed;      ///< gains held at their start
+  int iterations = 0;                  ///< solver iterations used
+  std::string termination;
+  double initial_cost = 0.0, final_cost = 0.0;
+
+  static FitRecord fromYaml(const YAML::Node& node, const std::string& where);
+  YAML::Node toYaml() const;
+};
+
 /// Contents of one gains file.
 struct ControllerGains {
   std::string controller;  ///< registry name
-  YAML::Node gains;        ///< the whole file; sections per controller
+  YAML::Node gains;        ///< the whole file but `fit`; sections per controller
   std::string source;      ///< path it was read from, for error messages
+  std::optional<FitRecord> fit;
 };
 
 /// Reads a gains file; throws std::invalid_argument naming the file and field.

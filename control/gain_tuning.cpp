@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace limbic {
 
@@ -22,7 +23,12 @@ struct TripleBounds {
 // steps relative to its value.
 constexpr TripleBounds kPositionBounds{0.5, 20.0, 0.01, 5.0, 0.5, 20.0};   // [1/s², 1/s³, 1/s]
 constexpr TripleBounds kAltitudeBounds{1.0, 100.0, 0.01, 50.0, 0.5, 40.0};  // [N/m, N/(m·s), N·s/m]
-constexpr TripleBounds kAttitudeBounds{0.2, 20.0, 0.01, 10.0, 0.02, 3.0};  // [N·m/rad, ...]
+// The attitude integral's upper bound keeps the integral term alone (ki times the shipped
+// integral limit, 0.5 rad·s) to about a third of OS4's pitch authority at hover: a fit left free
+// to 10 raised BELBIC's ES integral to the bound, tracked the training set and went unstable
+// in the co-design loop.
+constexpr TripleBounds kAttitudeBounds{0.2, 20.0, 0.01, 1.0, 0.02, 3.0};  // [N·m/rad, ...]
+constexpr std::pair<double, double> kEffortWeightBounds{0.01, 10.0};
 
 void addTriple(std::vector<TunableGain>& out, const std::string& name, const std::vector<std::string>& sections,
                const char* const keys[3], const TripleBounds& b) {
@@ -123,6 +129,10 @@ class TuningResiduals {
     const double scale = 1.0 / std::sqrt(static_cast<double>(steps) * static_cast<double>(scenarios_.size()));
     const double effort_scale = std::sqrt(options_.effort_weight) * scale;
     const double hover_thrust_n = nominal_.mass_kg * nominal_.gravity_mps2;
+    // An exploding controller can ask for any finite U; beyond what all four rotors together
+    // could give it means no more, and unclamped its square would overflow the cost.
+    const double max_deviation = 4.0 * nominal_.thrust_factor * nominal_.rotor_speed_max_radps *
+                                 nominal_.rotor_speed_max_radps;
     for (int k = 0; k < steps; ++k) {
       // The log ends where a diverged flight stopped; it holds only finite samples.
       const bool flown = k < static_cast<int>(log.size());
@@ -134,7 +144,7 @@ class TuningResiduals {
       if (options_.effort_weight <= 0.0) continue;
       for (int i = 0; i < 4; ++i) {
         const double deviation = flown ? log[k].desired_input[i] - (i == 0 ? hover_thrust_n : 0.0) : 0.0;
-        *r++ = effort_scale * deviation;
+        *r++ = effort_scale * std::clamp(deviation, -max_deviation, max_deviation);
       }
     }
     return r;
@@ -198,13 +208,18 @@ std::vector<TunableGain> defaultTunableGains(const std::string& controller) {
   if (controller == "pid") {
     addTriple(gains, "altitude", {"altitude"}, kPid, kAltitudeBounds);
     addTriple(gains, "attitude", {"roll", "pitch"}, kPid, kAttitudeBounds);
-  } else if (controller == "bel") {
+  } else if (controller == "bel" || controller == "belbic_pid_es") {
     for (const char* const* keys : {kSensory, kEmotional}) {
       addTriple(gains, "altitude", {"altitude"}, keys, kAltitudeBounds);
       addTriple(gains, "attitude", {"roll", "pitch"}, keys, kAttitudeBounds);
     }
+    if (controller == "bel") {  // eq. 2.15's effort weight K_l7, dimensionless
+      gains.push_back({"altitude.k7", {"altitude.k7"}, kEffortWeightBounds.first, kEffortWeightBounds.second});
+      gains.push_back({"attitude.k7", {"roll.k7", "pitch.k7"}, kEffortWeightBounds.first, kEffortWeightBounds.second});
+    }
   } else {
-    throw std::invalid_argument("tune: no default gain set for controller '" + controller + "' (known: bel|pid|se3)");
+    throw std::invalid_argument("tune: no default gain set for controller '" + controller +
+                                "' (known: bel|belbic_pid_es|pid|se3)");
   }
   return gains;
 }

@@ -7,7 +7,8 @@
 /// one parameter may set several fields (roll and pitch share one value: OS4 has I_xx = I_yy).
 /// Residuals, for each scenario s with N_s control steps and S scenarios:
 ///   r = (p_ref − p)(t_k) / sqrt(N_s·S)                      tracking, 3 per step
-///   r = sqrt(w / (N_s·S)) · (U − U_hover)(t_k)              effort, 4 per step, if w > 0
+///   r = sqrt(w / (N_s·S)) · clamp(U − U_hover)(t_k)       effort, 4 per step, if w > 0, each
+///                                                         clamped to ±4·b·Ω_max² (all rotors)
 /// so the tracking part of the cost ½Σr² is ½·mean_s RMSE_s², the scenarios counting equally
 /// whatever their length. Derivatives: central differences of the whole simulation
 /// (ceres::DynamicNumericDiffCostFunction). A flight that diverges keeps a finite residual: every

@@ -85,4 +85,53 @@ ReferenceSample WaypointReference::sample(double time_s) const {
   return s;
 }
 
+FigureEightReference::FigureEightReference(const Shape& shape, double yaw_rad)
+    : shape_(shape), yaw_rad_(yaw_rad) {
+  const bool finite = shape.centre_m.allFinite() && std::isfinite(shape.half_length_m) &&
+                      std::isfinite(shape.width_m) && std::isfinite(shape.period_s) &&
+                      std::isfinite(shape.ramp_s) && std::isfinite(yaw_rad);
+  if (!finite || !(shape.half_length_m > 0.0) || !(shape.width_m > 0.0) || !(shape.period_s > 0.0) ||
+      !(shape.ramp_s > 0.0) || shape.laps < 1) {
+    throw std::invalid_argument("figure-eight reference: sizes, period, ramp and laps must be finite and > 0");
+  }
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  cruise_rate_radps_ = kTwoPi / shape.period_s;
+  // Each ramp covers half the phase a cruise of the same length would, so the total phase
+  // 2π·laps takes (2π·laps)/rate + ramp seconds.
+  const double total_phase = kTwoPi * shape.laps;
+  if (cruise_rate_radps_ * shape.ramp_s > total_phase) {
+    throw std::invalid_argument("figure-eight reference: the ramps are longer than the laps");
+  }
+  end_time_s_ = total_phase / cruise_rate_radps_ + shape.ramp_s;
+}
+
+Eigen::Vector3d FigureEightReference::phase(double time_s) const {
+  const double w = cruise_rate_radps_;
+  const double ramp = shape_.ramp_s;
+  const double acceleration = w / ramp;
+  const double total_phase = w * (end_time_s_ - ramp);
+  if (time_s <= 0.0) return Eigen::Vector3d::Zero();  // at rest before the start and after the end
+  if (time_s >= end_time_s_) return {total_phase, 0.0, 0.0};
+  const double t = time_s;
+  if (t < ramp) return {0.5 * acceleration * t * t, acceleration * t, acceleration};
+  const double to_end = end_time_s_ - t;
+  if (to_end < ramp) return {total_phase - 0.5 * acceleration * to_end * to_end, acceleration * to_end, -acceleration};
+  return {w * (t - 0.5 * ramp), w, 0.0};
+}
+
+ReferenceSample FigureEightReference::sample(double time_s) const {
+  const Eigen::Vector3d p = phase(time_s);
+  const double a = shape_.half_length_m;
+  const double b = 0.5 * shape_.width_m;
+  // dp/dφ and d²p/dφ² of the Lissajous curve, then the chain rule through φ(t).
+  const Eigen::Vector3d d1(a * std::cos(p[0]), 2.0 * b * std::cos(2.0 * p[0]), 0.0);
+  const Eigen::Vector3d d2(-a * std::sin(p[0]), -4.0 * b * std::sin(2.0 * p[0]), 0.0);
+  ReferenceSample s;
+  s.position_m = shape_.centre_m + Eigen::Vector3d(a * std::sin(p[0]), b * std::sin(2.0 * p[0]), 0.0);
+  s.velocity_mps = d1 * p[1];
+  s.acceleration_mps2 = d2 * p[1] * p[1] + d1 * p[2];
+  s.yaw_rad = yaw_rad_;
+  return s;
+}
+
 }  // namespace limbic

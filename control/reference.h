@@ -74,4 +74,35 @@ class WaypointReference final : public Reference {
   double yaw_rad_;
 };
 
+/// A horizontal figure-eight (a 1:2 Lissajous curve) about `centre`:
+///   p(φ) = centre + (A·sin φ, (B/2)·sin 2φ, 0)
+/// flown for `laps` laps. The phase rate rises linearly from rest to 2π/period over `ramp_s`,
+/// holds, and falls back to rest over the last `ramp_s`, so the reference starts and ends at
+/// the crossing point at rest with a continuous velocity and a bounded acceleration.
+class FigureEightReference final : public Reference {
+ public:
+  struct Shape {
+    Eigen::Vector3d centre_m = Eigen::Vector3d::Zero();
+    double half_length_m = 2.0;  ///< A: the x half-extent
+    double width_m = 2.0;        ///< B: the y extent
+    double period_s = 10.0;      ///< one lap at the cruise phase rate
+    double ramp_s = 2.0;         ///< phase-rate ramp at the start and at the end
+    int laps = 2;
+  };
+  /// Throws std::invalid_argument for non-finite or non-positive sizes, times or laps, or ramps
+  /// that do not fit in the flight.
+  explicit FigureEightReference(const Shape& shape, double yaw_rad = 0.0);
+  ReferenceSample sample(double time_s) const override;
+  double endTime_s() const override { return end_time_s_; }
+
+ private:
+  /// φ, φ̇ and φ̈ at `time_s`.
+  Eigen::Vector3d phase(double time_s) const;
+
+  Shape shape_;
+  double yaw_rad_;
+  double cruise_rate_radps_;
+  double end_time_s_;
+};
+
 }  // namespace limbic

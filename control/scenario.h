@@ -18,6 +18,26 @@
 ///                factor cancels in thrust/mass, so a third plant ("uncertainty_adverse") has
 ///                every parameter 10 % off in the harmful direction (ParameterScaling::adverse):
 ///                thrust/weight falls by 18 % and the hover feed-forward is 22 % short.
+///
+/// The held-out suite (issue 12's protocol: gains are fitted on the training set takeoff +
+/// square only and judged on these, which no fit sees):
+///   sustained_torque  square plus a pitch torque of kSustainedTorqueFraction of the nominal
+///                     pitch authority at hover thrust (pitchAuthorityAtHover), held from 10 s to
+///                     the end: only an integral action (or a learned bias) removes its offset.
+///   wind              square in a wind force of kWindFraction of the nominal weight along +Y,
+///                     with gusts of the same amplitude along X and Y (4 s period).
+///   noise             square with Gaussian sensor noise: 1 cm position, 2 cm/s velocity, 0.3°
+///                     angles, 0.6 °/s rates (a motion-capture position and a MEMS gyro).
+///   payload           square with the plant 30 % heavier (the controllers keep the nominal mass).
+///   figure_eight      two laps of a 4 m × 2 m figure-eight at 1 m height, 10 s per lap, from and
+///                     to rest at its crossing point (1,0,1).
+///   square_fast       the square at 3 m/s with 3 m/s² ramps (at 1 m/s² no 5 m leg reaches 3 m/s).
+///   takeoff_ramp      the 1 m take-off as a ramp at 0.5 m/s with 0.5 m/s² ramps, 10 s.
+///   montecarlo        kMonteCarloDraws squares, each plant parameter group drawn independently
+///                     and uniformly within ±10 % (montecarlo_01 ...), reproducible from the seed.
+///   rotor_lag         squares with the rotor time constant × kRotorLagFactors (rotor_lag_x1.00
+///                     ...), to find where each controller stops flying.
+///   mass              squares with the plant mass × kMassFactors (mass_x0.80 ...).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -41,11 +61,32 @@ struct Scenario {
   ParameterScaling plant_scaling;  ///< applied to the plant only (QuadrotorParams::scaled)
 };
 
-/// "takeoff", "square", "disturbance", "uncertainty".
+inline constexpr double kSustainedTorqueFraction = 0.3;
+inline constexpr double kWindFraction = 0.1;
+inline constexpr double kPayloadFraction = 0.3;
+inline constexpr int kMonteCarloDraws = 50;
+inline constexpr double kMonteCarloSpread = 0.1;
+inline constexpr double kRotorLagFactors[] = {1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0};
+inline constexpr double kMassFactors[] = {0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6};
+
+/// Scenario names in the order `all` flies them: the training set, the seed's two, then the
+/// held-out suite.
 std::vector<std::string> scenarioNames();
-/// The scenario(s) of one name ("uncertainty" gives the +10 %, −10 % and adverse plants); throws
+/// Named sets of scenarios: "training" (takeoff, square: what `limbic tune` fits on), "seed"
+/// (disturbance, uncertainty), "heldout" (the suite above) and "all".
+std::vector<std::string> scenarioGroup(const std::string& group);
+std::vector<std::string> scenarioGroupNames();
+/// The scenario(s) of one name ("uncertainty" gives three plants, "montecarlo", "rotor_lag" and
+/// "mass" one per draw or factor); `nominal` sizes the torque and the wind, `seed` draws the
+/// Monte-Carlo plants. Throws
 /// std::invalid_argument for an unknown name.
-std::vector<Scenario> makeScenarios(const std::string& name);
+std::vector<Scenario> makeScenarios(const std::string& name, const QuadrotorParams& nominal,
+                                    std::uint64_t seed = 1);
+
+/// The largest pitch moment U3 [N·m] the rotors of `params` make while carrying its weight:
+/// the mixer's pitch column with every rotor's squared speed moved from hover by the same
+/// amount, as far as the rotor speed limits allow.
+double pitchAuthorityAtHover(const QuadrotorParams& params);
 
 /// Metrics of the flown part of a flight. A flight ends early when it leaves the stability
 /// envelope or diverges (a non-finite state, input or rotor command); the metrics then cover
@@ -58,11 +99,24 @@ struct FlightMetrics {
   double rmse_position_m = 0.0;
   double max_position_error_m = 0.0;
   double max_attitude_deg = 0.0;  ///< max |φ|, |θ| and |ψ − ψ_ref|
-  double overshoot_z_m = 0.0;     ///< max(0, z − z_ref) over the flight
+  double max_tilt_deg = 0.0;      ///< max angle between the thrust axis and vertical
+  /// After the reference stops: how far the vehicle goes past the final point along the final
+  /// approach direction (a set-point's from the start), ≥ 0.
+  double overshoot_m = 0.0;
   /// Time after the reference stops until the position error stays within the settling band;
   /// NaN if it is outside the band at the end.
   double settling_time_s = 0.0;
-  double control_effort = 0.0;  ///< ∫ Σ U_i² dt of the desired inputs
+  /// Mean position error over the last kSteadyWindowS of a flight whose reference stood still
+  /// for at least that long; NaN otherwise.
+  double steady_offset_m = 0.0;
+  double control_effort = 0.0;  ///< ∫ Σ U_i² dt of the desired inputs (mostly hover thrust)
+  /// ∫ (U_i − U_i,hover)² dt per channel, U_hover = (m·g, 0, 0, 0) of the nominal model:
+  /// [N²·s, (N·m)²·s, (N·m)²·s, (N·m)²·s].
+  Eigen::Vector4d effort_deviation = Eigen::Vector4d::Zero();
+  double rotor_saturation_s = 0.0;  ///< time with a rotor command at its speed limit
+  /// Control steps of this flight whose learning broke the controller's convergence condition
+  /// (Controller::learningRateViolations).
+  std::uint64_t learning_rate_violations = 0;
   double energy_j = 0.0;        ///< electrical energy (DC-motor model); NaN with first-order rotors
   std::uint64_t sim_steps = 0;  ///< RK4 physics steps flown
   double flight_time_s = 0.0;   ///< simulated time flown, which the metrics cover
@@ -84,15 +138,25 @@ struct FlightResult {
   std::vector<FlightSample> log;  ///< empty unless RunOptions::record_log
 };
 
+inline constexpr double kSteadyWindowS = 2.0;
+
 struct RunOptions {
   SimulationConfig simulation;
   bool record_log = true;
   double settling_band_m = 0.02;
+  /// Start the flight with what the controller has learned (Controller::startFlight) instead
+  /// of a reset controller.
+  bool warm = false;
 };
 
-/// Flies `scenario` with a reset copy of `controller`, on the nominal model scaled by the
-/// scenario's factor.
+/// Flies `scenario` with a copy of `controller` (reset, or warm), on the nominal model scaled
+/// by the scenario's factor.
 FlightResult runScenario(const Scenario& scenario, const Controller& controller,
                          const QuadrotorParams& nominal, const RunOptions& options = {});
+
+/// `controller` after flying `training` from a reset: a learning controller keeps what it has
+/// learned (BELBIC's weights); the others come back as they went.
+std::unique_ptr<Controller> warmedUp(const Controller& controller, const Scenario& training,
+                                     const QuadrotorParams& nominal, const RunOptions& options = {});
 
 }  // namespace limbic

@@ -64,11 +64,16 @@ ClosedLoopSimulator::ClosedLoopSimulator(const QuadrotorParams& nominal, const Q
   control_period_s_ = 1.0 / config.control_rate_hz;
   physics_dt_s_ = control_period_s_ / physics_steps_per_control_;
   physics_rate_hz_ = config.control_rate_hz * physics_steps_per_control_;
-  reset(hoverState(plant_, Eigen::Vector3d::Zero()));
+  // Warm: a controller handed over with learned weights keeps them until reset(initial).
+  reset(hoverState(plant_, Eigen::Vector3d::Zero()), /*warm=*/true);
 }
 
-void ClosedLoopSimulator::reset(const QuadrotorState& initial) {
-  controller_->reset();
+void ClosedLoopSimulator::reset(const QuadrotorState& initial, bool warm) {
+  if (warm) {
+    controller_->startFlight();
+  } else {
+    controller_->reset();
+  }
   state_ = initial;
   time_s_ = 0.0;
   desired_input_.setZero();

@@ -85,8 +85,9 @@ class ClosedLoopSimulator {
                       std::unique_ptr<Controller> controller, const SimulationConfig& config,
                       Disturbances disturbances = {});
 
-  /// Back to t = 0 at `initial`, with a fresh controller and noise generator.
-  void reset(const QuadrotorState& initial);
+  /// Back to t = 0 at `initial`, with a fresh noise generator and a reset controller, or
+  /// (`warm`) one that keeps what it has learned (Controller::startFlight).
+  void reset(const QuadrotorState& initial, bool warm = false);
   /// Advances one control period tracking `reference`. Returns false, leaving everything at the
   /// end of the last finite period, when this period diverged (or an earlier one did).
   bool step(const ReferenceSample& reference);

@@ -115,4 +115,28 @@ std::string defaultConfigPath(const std::string& file_name) {
   return dataDir() + "/config/" + file_name;
 }
 
+std::vector<std::string> stringList(const YAML::Node& node, const std::string& key, const std::string& where) {
+  const YAML::Node list = node[key];
+  if (!list || !list.IsSequence()) throw std::invalid_argument(where + ": field '" + key + "' must be a list");
+  std::vector<std::string> items;
+  for (const YAML::Node& item : list) {
+    if (!item.IsScalar() || item.Scalar().empty())
+      throw std::invalid_argument(where + ": field '" + key + "' must hold non-empty names");
+    items.push_back(item.Scalar());
+  }
+  return items;
+}
+
+std::string text(const YAML::Node& node, const std::string& key, const std::string& where) {
+  const YAML::Node value = node[key];
+  if (!value || !value.IsScalar()) throw std::invalid_argument(where + ": missing field '" + key + "'");
+  return value.Scalar();
+}
+
+int count(const YAML::Node& node, const std::string& key, const std::string& where) {
+  const double value = inRange(node, key, where, 0.0, 1e9);
+  if (value != static_cast<int>(value)) throw std::invalid_argument(where + ": field '" + key + "' must be an integer");
+  return static_cast<int>(value);
+}
+
 }  // namespace limbic::yaml_fields

@@ -30,6 +30,13 @@ double nonNegative(const YAML::Node& node, const std::string& key, const std::st
 /// As `number`, but also requires min <= value <= max.
 double inRange(const YAML::Node& node, const std::string& key, const std::string& where, double min, double max);
 
+/// A non-negative integer at `node[key]` (at most 1e9); throws "<where>: field 'key' ..." otherwise.
+int count(const YAML::Node& node, const std::string& key, const std::string& where);
+/// The scalar text at `node[key]`; throws "<where>: missing field 'key'" if absent or not a scalar.
+std::string text(const YAML::Node& node, const std::string& key, const std::string& where);
+/// The list of non-empty scalars at `node[key]`; throws naming the field otherwise.
+std::vector<std::string> stringList(const YAML::Node& node, const std::string& key, const std::string& where);
+
 /// Path of a shipped file of control/config/ (e.g. "os4_params.yaml"), installed as
 /// share/limbic/config/: dataDir() + "/config/" + file_name (control/data_dir.h; throws as it does).
 std::string defaultConfigPath(const std::string& file_name);

@@ -92,7 +92,7 @@ BENCHMARK(BM_ClosedLoopBelbic);
 /// Whole square scenario (DC motors, as flown by `limbic fly`), no log; real_time_factor is
 /// simulated seconds per wall-clock second.
 void BM_SquareScenario(benchmark::State& state) {
-  const Scenario square = makeScenarios("square").front();
+  const Scenario square = makeScenarios("square", nominal()).front();
   const auto controller = makeController(defaultControllerGains("bel"), nominal());
   RunOptions options;
   options.record_log = false;

@@ -38,7 +38,10 @@ py::dict metricsDict(const FlightMetrics& m) {
   d["rmse_position_m"] = optionalNumber(m.rmse_position_m);
   d["max_position_error_m"] = optionalNumber(m.max_position_error_m);
   d["max_attitude_deg"] = optionalNumber(m.max_attitude_deg);
-  d["overshoot_z_m"] = optionalNumber(m.overshoot_z_m);
+  d["overshoot_m"] = optionalNumber(m.overshoot_m);
+  d["max_tilt_deg"] = optionalNumber(m.max_tilt_deg);
+  d["steady_offset_m"] = optionalNumber(m.steady_offset_m);
+  d["rotor_saturation_s"] = optionalNumber(m.rotor_saturation_s);
   d["settling_time_s"] = optionalNumber(m.settling_time_s);
   d["control_effort"] = optionalNumber(m.control_effort);
   d["energy_j"] = optionalNumber(m.energy_j);
@@ -67,7 +70,7 @@ py::list flyScenario(const std::string& name, const std::string& controller_name
                      const std::optional<std::string>& gains_file) {
   const QuadrotorParams nominal = nominalParams();
   const std::unique_ptr<Controller> controller = controllerFor(controller_name, gains_file, nominal);
-  const std::vector<Scenario> scenarios = makeScenarios(name);
+  const std::vector<Scenario> scenarios = makeScenarios(name, nominal);
   std::vector<FlightResult> flights;
   {
     py::gil_scoped_release release;
@@ -81,12 +84,13 @@ py::list flyScenario(const std::string& name, const std::string& controller_name
 }  // namespace
 
 void bindControl(py::module_& m) {
-  m.def("scenario_names", &scenarioNames, "The seed's chapter-2 scenarios fly_scenario() accepts.");
+  m.def("scenario_names", &scenarioNames,
+        "The scenarios fly_scenario() accepts: the training set, the seed's chapter-2 scenarios and the held-out suite.");
   m.def("controller_names", &controllerNames, "Registered low-level controllers.");
   m.def("fly_scenario", &flyScenario, py::arg("name"), py::kw_only(), py::arg("controller") = "bel",
         py::arg("gains") = py::none(),
-        "Flies one chapter-2 scenario (scenario_names(); 'uncertainty' gives three plants) with a "
-        "controller and its shipped gains or a gains file, as `limbic fly --scenario`. Returns one "
+        "Flies one scenario (scenario_names(); 'uncertainty' gives three plants, 'montecarlo', "
+        "'rotor_lag' and 'mass' one per draw or factor) with a controller and its shipped gains or a gains file, as `limbic fly --scenario`. Returns one "
         "dict per flight: metrics and the per-step log (t_s, position_m, velocity_mps, euler_rad, "
         "rotor_speed_rad_s, reference_m, input).");
 }

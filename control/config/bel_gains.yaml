@@ -1,17 +1,22 @@
-# BELBIC gains (schema in control/belbic_controller.h), Algorithm 1 of the seed.
-# Per inner axis: k1..k3 weight (e, ∫e, ė) into the sensory input SI (eq. 2.16), k4..k6 into the
-# emotional signal ES (eq. 2.17); kv and kw are the amygdala and orbitofrontal learning rates.
-# Units as for the PID: ES and the model output are in N (altitude) or N·m (roll, pitch, yaw).
-# Outer loop (not BEL): a PID plus acceleration feed-forward giving the desired roll/pitch.
-# Hand-set, not fitted: k4..k6 and the outer loop are the hand-tuned PID's gains
-# (pid_handset_gains.yaml). The Ceres fit made like the default PID's,
-#   limbic tune --controller bel --scenario takeoff,square,uncertainty --init control/config/bel_gains.yaml
-#               --fix altitude.k2,altitude.k5 --effort-weight 1e-3 --report results/tune/bel_report.json
-# lowers the tuning cost 0.00370 -> 0.00346 (square RMSE 0.0191 -> 0.0126 m), but the fitted
-# BELBIC tips past 60° after the held-out disturbance scenario's pitch pulse, so these stay.
+# bel gains fitted by Ceres (limbic tune: bounded Levenberg-Marquardt,
+# central differences of the simulated flights) on takeoff,square: cost 0.00756592 -> 0.0074467, RMSE 0.115204 -> 0.115183 m, 30 iterations, NO_CONVERGENCE.
+# Schema: control/belbic_controller.h. Reproduce from the repository root with:
+#   limbic tune --controller bel --scenario takeoff,square --init control/config/bel_handset_gains.yaml --max-iterations 30 --effort-weight 0.001 --out results/tune/bel_gains.yaml
 controller: bel
-position_xy: {kp: 4.0, ki: 0.3, kd: 5.0, integral_limit_ms: 2.0, max_tilt_deg: 30}
-altitude: {k1: 16.0, k2: 0.5, k3: 5.0, k4: 16.0, k5: 0.5, k6: 5.0, kv: 0.002, kw: 0.001, integral_limit: 4.0}
-roll: {k1: 2.0, k2: 0.2, k3: 0.3, k4: 2.0, k5: 0.2, k6: 0.3, kv: 0.2, kw: 1.0, integral_limit: 0.5}
-pitch: {k1: 2.0, k2: 0.2, k3: 0.3, k4: 2.0, k5: 0.2, k6: 0.3, kv: 0.2, kw: 1.0, integral_limit: 0.5}
-yaw: {k1: 0.3, k2: 0.05, k3: 0.12, k4: 0.3, k5: 0.05, k6: 0.12, kv: 50.0, kw: 10.0, integral_limit: 0.5}
+position_xy: {kp: 8.671538981455107, ki: 0.01, kd: 10.29976251727165, integral_limit_ms: 2.0, max_tilt_deg: 30}
+altitude: {k1: 13.869732262136651, k2: 0.01, k3: 4.128604836344617, k4: 14.107397113390014, k5: 0.2473338491977552, k6: 4.186066179036181, k7: 0.012286920438611584, kv: 0.00074, kw: 0.0015, integral_limit: 4.0}
+roll: {k1: 1.949865488580298, k2: 0.038915308610530754, k3: 0.24207624487037696, k4: 5.723075271096854, k5: 1, k6: 0.5474932425818524, k7: 0.9296369564731116, kv: 0.13, kw: 0.26, integral_limit: 0.5}
+pitch: {k1: 1.949865488580298, k2: 0.038915308610530754, k3: 0.24207624487037696, k4: 5.723075271096854, k5: 1, k6: 0.5474932425818524, k7: 0.9296369564731116, kv: 0.13, kw: 0.26, integral_limit: 0.5}
+yaw: {k1: 0.3, k2: 0.05, k3: 0.12, k4: 0.45, k5: 0.075, k6: 0.18, k7: 0.5, kv: 50.0, kw: 10.0, integral_limit: 0.5}
+fit:
+  scenarios:
+    - takeoff
+    - square
+  max_iterations: 30
+  effort_weight: 0.001
+  relative_step: 0.001
+  init: control/config/bel_handset_gains.yaml
+  iterations: 30
+  termination: NO_CONVERGENCE
+  initial_cost: 0.0075659179026184879
+  final_cost: 0.0074467022743473334

@@ -153,6 +153,10 @@ void writeBadFiles(const fs::path& d) {
   const std::string pid = readFile(fs::path(LIMBIC_SOURCE_DIR) / "control/config/pid_gains.yaml");
   const std::string params = readFile(fs::path(LIMBIC_SOURCE_DIR) / "control/config/os4_params.yaml");
   write("gains_typo.yaml", pid + "kdd: 99\n");
+  write("gains_fit_typo.yaml", readFile(fs::path(LIMBIC_SOURCE_DIR) / "control/config/pid_handset_gains.yaml") +
+                                   "fit: {scenarios: [takeoff], max_iterations: 30, effort_weight: 0, relative_step: 0.001, "
+                                   "init: x.yaml, iterations: 1, termination: CONVERGENCE, initial_cost: 1, final_cost: 1, "
+                                   "budget: 5}\n");
   write("gains_duplicate.yaml", pid + "controller: pid\n");
   write("params_duplicate.yaml", params + "mass_kg: 1.0\n");
   write("params_typo.yaml", params + "mas_kg: 1.0\n");
@@ -330,6 +334,11 @@ const std::vector<BadInput>& badInputs() {
       {"fly_params_duplicate_key", {"fly", "--scenario", "takeoff", "--params", "@D/params_duplicate.yaml", "--out", "@O"}, "params_duplicate.yaml"},
       {"fly_params_unknown_key", {"fly", "--scenario", "takeoff", "--params", "@D/params_typo.yaml", "--out", "@O"}, "mas_kg"},
       {"fly_gains_unknown_key", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gains_typo.yaml", "--out", "@O"}, "kdd"},
+      {"fly_gains_fit_unknown_key", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gains_fit_typo.yaml", "--out", "@O"}, "gains_fit_typo.yaml: fit: unknown field 'budget'"},
+      {"fly_scenario_twice_through_a_group", {"fly", "--scenario", "training,square", "--out", "@O"}, "--scenario: 'square' requested twice"},
+      {"fly_unknown_scenario_in_a_list", {"fly", "--scenario", "square,hover", "--out", "@O"}, "--scenario: unknown scenario 'hover'"},
+      {"fly_unknown_warm_controller", {"fly", "--scenario", "takeoff", "--controller", "lqr+warm", "--out", "@O"}, "--controller: unknown controller 'lqr'"},
+      {"fly_warm_with_world", {"fly", "@S/worlds/moving.yaml", "--controller", "bel+warm", "--out", "@O"}, "--controller: 'bel+warm': warm starts apply to --scenario flights"},
       {"fly_gains_duplicate_key", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gains_duplicate.yaml", "--out", "@O"}, "gains_duplicate.yaml"},
       {"fly_gains_not_yaml", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/not_yaml.yaml", "--out", "@O"}, "not_yaml.yaml"},
       {"fly_seed_beyond_64_bits", {"fly", "--scenario", "takeoff", "--seed", "18446744073709551616", "--out", "@O"}, "--seed"},

@@ -11,6 +11,8 @@ foreach(concept
     parameter_uncertainty
     divergence
     geometric_controller
+    heldout_suite
+    belbic_controller
     flocking
     neighbor_grid
     delay_buffer
@@ -21,7 +23,7 @@ foreach(concept
 endforeach()
 
 # The optional Ceres integration has its own tests.
-foreach(concept gain_tuning shipped_pid_gains)
+foreach(concept gain_tuning shipped_gains)
   limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control_tuning)
 endforeach()
 

@@ -86,7 +86,7 @@ TEST(ConfigYaml, BadGainFilesAreRejectedNamingFileAndField) {
   EXPECT_NE(errorOf([&] { makeController(loadControllerGains(tilt), test::os4()); })
                 .find("tilt.yaml: position_xy: field 'max_tilt_deg' must be < 60"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { makeController("lqr", YAML::Node(), test::os4()); }).find("known: bel|pid"),
+  EXPECT_NE(errorOf([] { makeController("lqr", YAML::Node(), test::os4()); }).find("known: bel|belbic_pid_es|pid|se3"),
             std::string::npos);
 }
 
@@ -128,8 +128,13 @@ TEST(ConfigYaml, UnknownKeysAreRejectedNamingFileAndKey) {
   EXPECT_EQ(errorOf([&] { makeController(loadControllerGains(typo), test::os4()); }),
             typo + ": roll: unknown field 'kdd' (known: kp|ki|kd|integral_limit)");
   const std::string bel = writeTemp("bel_typo.yaml", replacedIn(std::string(LIMBIC_SOURCE_DIR) + "/control/config/bel_gains.yaml",
-                                                                "yaw: {k1:", "yaw: {k7: 1, k1:"));
-  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(bel), test::os4()); }).find("yaw: unknown field 'k7'"),
+                                                                "yaw: {k1:", "yaw: {k8: 1, k1:"));
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(bel), test::os4()); }).find("yaw: unknown field 'k8'"),
+            std::string::npos);
+  // eq. 2.17's BELBIC has no effort weight: k7 is a typo there.
+  const std::string ablation = writeTemp("pid_es_typo.yaml", replacedIn(std::string(LIMBIC_SOURCE_DIR) + "/control/config/belbic_pid_es_gains.yaml",
+                                                                        "yaw: {k1:", "yaw: {k7: 1, k1:"));
+  EXPECT_NE(errorOf([&] { makeController(loadControllerGains(ablation), test::os4()); }).find("yaw: unknown field 'k7'"),
             std::string::npos);
   const std::string section = writeTemp("extra_section.yaml", readFile(kPidPath) + "thrust: {kp: 1}\n");
   EXPECT_NE(errorOf([&] { makeController(loadControllerGains(section), test::os4()); }).find("unknown field 'thrust'"),
@@ -173,7 +178,7 @@ TEST(ConfigYaml, SavedGainsReadBackToTheSameController) {
     saveControllerGains(*original, path);
     const auto reloaded = makeController(loadControllerGains(path), test::os4());
     EXPECT_EQ(reloaded->name(), name);
-    const Scenario square = makeScenarios("square").front();
+    const Scenario square = makeScenarios("square", test::os4()).front();
     EXPECT_DOUBLE_EQ(runScenario(square, *reloaded, test::os4()).metrics.rmse_position_m,
                      runScenario(square, *original, test::os4()).metrics.rmse_position_m)
         << name;

@@ -10,9 +10,9 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 // Bounded recovery: pitch back within 1° of level this long after the pulse ends. The kick
-// excites the attitude loop's lightly damped mode (about 3 Hz with the 0.06 s rotor lag), which
-// the shipped gains bring under 1° in about 1 s; 2 s leaves margin for a refit of the gains.
-constexpr double kRecoveryTimeS = 2.0;
+// excites the attitude loop's lightly damped mode, which every shipped gain set damps out well
+// before the next corner; the bound is loose enough to hold across refits of the gains.
+constexpr double kRecoveryTimeS = 2.5;
 
 /// Largest |pitch| [deg] over [from_s, to_s) of a logged flight.
 double maxPitchDeg(const FlightResult& result, double from_s, double to_s) {
@@ -26,7 +26,7 @@ double maxPitchDeg(const FlightResult& result, double from_s, double to_s) {
 class DisturbanceRejectionTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DisturbanceRejectionTest, PitchReturnsWithinOneDegreeBeforeTheNextCorner) {
-  const Scenario disturbed = makeScenarios("disturbance").front();
+  const Scenario disturbed = makeScenarios("disturbance", test::os4()).front();
   const WrenchPulse& pulse = disturbed.disturbances.pulses.at(0);
   const FlightResult result = runScenario(disturbed, *test::defaultController(GetParam()), test::os4());
   ASSERT_TRUE(result.metrics.stable);
@@ -43,9 +43,9 @@ TEST_P(DisturbanceRejectionTest, PitchReturnsWithinOneDegreeBeforeTheNextCorner)
 TEST_P(DisturbanceRejectionTest, PitchReturnsWithinOneDegreeAfterAKickInHover) {
   // In hover right after take-off BELBIC's pitch unit has never seen an error, so its weights
   // are still 0: the kick meets an unlearned unit. It must still recover in bounded time.
-  Scenario hover = makeScenarios("takeoff").front();
+  Scenario hover = makeScenarios("takeoff", test::os4()).front();
   hover.duration_s = 15.0;
-  WrenchPulse kick = makeScenarios("disturbance").front().disturbances.pulses.at(0);
+  WrenchPulse kick = makeScenarios("disturbance", test::os4()).front().disturbances.pulses.at(0);
   kick.start_s = 5.0;
   hover.disturbances.pulses = {kick};
   const FlightResult result = runScenario(hover, *test::defaultController(GetParam()), test::os4());

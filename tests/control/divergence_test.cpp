@@ -36,7 +36,7 @@ void expectFiniteLog(const FlightResult& result) {
 }
 
 TEST(Divergence, AFeatherlightPlantStopsAtTheFirstNonFiniteState) {
-  const Scenario square = makeScenarios("square").front();
+  const Scenario square = makeScenarios("square", test::os4()).front();
   const FlightResult result = runScenario(square, *test::defaultController("pid"), featherlightRoll());
   ASSERT_TRUE(result.metrics.diverged);
   EXPECT_FALSE(result.metrics.stable);
@@ -54,7 +54,7 @@ TEST(Divergence, AFeatherlightPlantStopsAtTheFirstNonFiniteState) {
 }
 
 TEST(Divergence, AbsurdGainsDivergeInTheFirstStepWithNoMetricToReport) {
-  const FlightResult result = runScenario(makeScenarios("takeoff").front(), *absurdPid(), test::os4());
+  const FlightResult result = runScenario(makeScenarios("takeoff", test::os4()).front(), *absurdPid(), test::os4());
   ASSERT_TRUE(result.metrics.diverged);
   EXPECT_TRUE(result.log.empty());
   EXPECT_DOUBLE_EQ(result.metrics.flight_time_s, 0.0);

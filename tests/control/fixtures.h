@@ -20,7 +20,7 @@ inline std::unique_ptr<Controller> defaultController(const std::string& name) {
 }
 
 inline FlightResult fly(const std::string& scenario, const std::string& controller, int variant = 0) {
-  return runScenario(makeScenarios(scenario).at(variant), *defaultController(controller), os4());
+  return runScenario(makeScenarios(scenario, test::os4()).at(variant), *defaultController(controller), os4());
 }
 
 }  // namespace limbic::test

@@ -39,7 +39,7 @@ GainTuningOptions fewIterations(int iterations, const std::string& loop = "") {
 }
 
 TEST(GainTuning, FromAPoorPidTakeoffFitHalvesTheCostWithinTheBounds) {
-  const GainTuningResult r = tuneGains(poorPid(), makeScenarios("takeoff"), test::os4(), fewIterations(10, "altitude"));
+  const GainTuningResult r = tuneGains(poorPid(), makeScenarios("takeoff", test::os4()), test::os4(), fewIterations(10, "altitude"));
   EXPECT_LT(r.final.cost, 0.5 * r.initial.cost);
   EXPECT_LT(r.final.rmse_m, r.initial.rmse_m);
   EXPECT_TRUE(r.final.all_stable);
@@ -56,8 +56,8 @@ TEST(GainTuning, FromAPoorPidTakeoffFitHalvesTheCostWithinTheBounds) {
 }
 
 TEST(GainTuning, SameInputsGiveTheSameFittedGains) {
-  const GainTuningResult a = tuneGains(poorPid(), makeScenarios("takeoff"), test::os4(), fewIterations(4, "altitude"));
-  const GainTuningResult b = tuneGains(poorPid(), makeScenarios("takeoff"), test::os4(), fewIterations(4, "altitude"));
+  const GainTuningResult a = tuneGains(poorPid(), makeScenarios("takeoff", test::os4()), test::os4(), fewIterations(4, "altitude"));
+  const GainTuningResult b = tuneGains(poorPid(), makeScenarios("takeoff", test::os4()), test::os4(), fewIterations(4, "altitude"));
   EXPECT_EQ(a.final_values, b.final_values);
   EXPECT_EQ(a.final.cost, b.final.cost);
   EXPECT_EQ(a.iterations, b.iterations);
@@ -66,7 +66,7 @@ TEST(GainTuning, SameInputsGiveTheSameFittedGains) {
 TEST(GainTuning, ADivergingStartGivesAFiniteCostAndTheSolverGoesOn) {
   // Attitude P 10x and D 1/15 of the shipped loop: the square's first turn tips it past 60°.
   const ControllerGains diverging = pidWith("attitude", 20.0, 0.2, 0.02);
-  const std::vector<Scenario> square = makeScenarios("square");
+  const std::vector<Scenario> square = makeScenarios("square", test::os4());
   const GainEvaluation start = evaluateGains(diverging, square, test::os4(), {});
   ASSERT_FALSE(start.all_stable);
   EXPECT_TRUE(std::isfinite(start.cost));
@@ -80,8 +80,8 @@ TEST(GainTuning, ADivergingStartGivesAFiniteCostAndTheSolverGoesOn) {
 }
 
 TEST(GainTuning, SeveralManeuversFitOneGainSet) {
-  std::vector<Scenario> scenarios = makeScenarios("takeoff");
-  scenarios.push_back(makeScenarios("square").front());
+  std::vector<Scenario> scenarios = makeScenarios("takeoff", test::os4());
+  scenarios.push_back(makeScenarios("square", test::os4()).front());
   const GainTuningResult r = tuneGains(poorPid(), scenarios, test::os4(), fewIterations(2));
   ASSERT_EQ(r.final.flights.size(), 2u);
   EXPECT_EQ(r.final.flights[1].scenario, "square");
@@ -96,12 +96,12 @@ TEST(GainTuning, BadInputIsRejected) {
   EXPECT_THROW(tuneGains(poorPid(), {}, test::os4(), {}), std::invalid_argument);
   EXPECT_THROW(defaultTunableGains("lqr"), std::invalid_argument);
   // A start outside the bounds (altitude kp 200 > 100).
-  EXPECT_THROW(tuneGains(pidWith("altitude", 200.0, 0.5, 5.0), makeScenarios("takeoff"), test::os4(), {}),
+  EXPECT_THROW(tuneGains(pidWith("altitude", 200.0, 0.5, 5.0), makeScenarios("takeoff", test::os4()), test::os4(), {}),
                std::invalid_argument);
   std::vector<TunableGain> missing = {{"altitude.kq", {"altitude.kq"}, 1.0, 2.0}};
   GainTuningOptions options;
   options.tunables = missing;
-  EXPECT_THROW(tuneGains(poorPid(), makeScenarios("takeoff"), test::os4(), options), std::invalid_argument);
+  EXPECT_THROW(tuneGains(poorPid(), makeScenarios("takeoff", test::os4()), test::os4(), options), std::invalid_argument);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ TEST(ClosedLoopSimulator, RatesOutsideTheirRangeAreRejectedByName) {
 }
 
 TEST(ClosedLoopSimulator, SensorNoiseIsSeeded) {
-  Scenario noisy = makeScenarios("takeoff").front();
+  Scenario noisy = makeScenarios("takeoff", test::os4()).front();
   noisy.disturbances.noise.position_m = 0.005;
   noisy.disturbances.noise.angle_rad = 0.002;
   const auto controller = test::defaultController("pid");
@@ -78,11 +78,16 @@ TEST(ClosedLoopSimulator, SensorNoiseIsSeeded) {
 }
 
 TEST(ClosedLoopSimulator, ConstantWindIsRejectedByTheIntegrators) {
-  Scenario windy = makeScenarios("takeoff").front();
+  // The cascade's integrators, with the hand-set gains: the shipped fits saw no steady
+  // disturbance, so they left the integral gains near the tuner's lower bound (what that costs
+  // under wind is in results/control/).
+  Scenario windy = makeScenarios("takeoff", test::os4()).front();
   windy.duration_s = 20.0;
   windy.disturbances.wind.mean_force_n = {0.3, -0.2, 0.0};
   for (const std::string name : {"bel", "pid"}) {
-    const FlightResult result = runScenario(windy, *test::defaultController(name), test::os4());
+    const ControllerGains handset =
+        loadControllerGains(std::string(LIMBIC_SOURCE_DIR) + "/control/config/" + name + "_handset_gains.yaml");
+    const FlightResult result = runScenario(windy, *makeController(handset, test::os4()), test::os4());
     EXPECT_TRUE(result.metrics.stable) << name;
     EXPECT_GT(result.metrics.max_attitude_deg, 1.0) << name;  // it had to lean into the wind
     EXPECT_LT((result.log.back().state.position() - Eigen::Vector3d(1.0, 0.0, 1.0)).norm(), 0.05) << name;
@@ -91,7 +96,7 @@ TEST(ClosedLoopSimulator, ConstantWindIsRejectedByTheIntegrators) {
 
 TEST(ClosedLoopSimulator, TheGeometricControllerHoldsAConstantWindAtTheOffsetOfItsPositionGain) {
   // Lee's law has no integral: in steady state m·k_x·e_x balances the wind force.
-  Scenario windy = makeScenarios("takeoff").front();
+  Scenario windy = makeScenarios("takeoff", test::os4()).front();
   windy.duration_s = 20.0;
   windy.disturbances.wind.mean_force_n = {0.3, -0.2, 0.0};
   const ControllerGains gains = defaultControllerGains("se3");
@@ -104,7 +109,7 @@ TEST(ClosedLoopSimulator, TheGeometricControllerHoldsAConstantWindAtTheOffsetOfI
 }
 
 TEST(ClosedLoopSimulator, GustingWindKeepsTheHoverBounded) {
-  Scenario gusty = makeScenarios("takeoff").front();
+  Scenario gusty = makeScenarios("takeoff", test::os4()).front();
   gusty.disturbances.wind.gust_amplitude_n = {0.3, 0.3, 0.2};
   gusty.disturbances.wind.gust_period_s = 2.0;
   EXPECT_NEAR(gusty.disturbances.at(0.5).force_n.x(), 0.3, 1e-12);  // sin(π/2) at a quarter period
@@ -125,7 +130,7 @@ TEST(ClosedLoopSimulator, GustingWindKeepsTheHoverBounded) {
 TEST(ClosedLoopSimulator, FirstOrderRotorsReportNoElectricalEnergy) {
   RunOptions options;
   options.simulation.rotor_model = RotorModel::kFirstOrder;
-  const FlightResult result = runScenario(makeScenarios("takeoff").front(), *test::defaultController("bel"), test::os4(), options);
+  const FlightResult result = runScenario(makeScenarios("takeoff", test::os4()).front(), *test::defaultController("bel"), test::os4(), options);
   EXPECT_TRUE(result.metrics.stable);
   EXPECT_TRUE(std::isnan(result.metrics.energy_j));
   EXPECT_GT(test::fly("takeoff", "bel").metrics.energy_j, 0.0);

@@ -8,7 +8,7 @@ namespace limbic {
 namespace {
 
 TEST(SquareReference, FollowsTheSeedsGeometryAtOneMetrePerSecond) {
-  const Scenario square = makeScenarios("square").front();
+  const Scenario square = makeScenarios("square", test::os4()).front();
   const Reference& ref = *square.reference;
   EXPECT_LT((ref.sample(0.0).position_m - Eigen::Vector3d(1.0, 0.0, 0.0)).norm(), 1e-12);
   EXPECT_LT((ref.sample(square.duration_s).position_m - Eigen::Vector3d(3.0, 1.0, 2.0)).norm(), 1e-12);
