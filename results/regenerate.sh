@@ -1,19 +1,21 @@
 #!/bin/sh
 # Regenerates everything README.md quotes, from the repository root after building:
 #   results/regenerate.sh [path/to/limbic]
-# control/  the seed's chapter-2 scenarios, BELBIC vs the Ceres-fitted PID and SE(3) (a few seconds;
-#           the per-step trajectory.csv files are regenerated, not committed)
+# control/  issue 12's protocol: BELBIC (cold, warm, the eq. 2.17 ablation), the PID and SE(3) on
+#           the training set, the seed's scenarios and the held-out suite (about a minute; the
+#           per-step trajectory.csv files are regenerated, not committed)
 # codesign/ the co-design demo (the README's main command) in the moving-obstacle world
 #           (and its 3-D page scene.html, regenerated, not committed)
 # viewer/   one 3-D scene page per kind and its headless-Chromium screenshot (PNG committed)
 # compare/  the seed's Table 6.2, measured: every planner on every static world (~6 minutes)
-# tune/     the gain fits (~3 minutes); speed/ the benchmark table (run on a quiet machine)
+# tune/     the gain fits of every controller, one protocol (~5 minutes); speed/ the benchmark
+#           table (run on a quiet machine)
 # sweep/    the Dask sweep's speed-up and per-task overhead (results/sweep/measure.sh)
 # Per-step CSVs (trajectories, flights, obstacle slices) are regenerated, not committed.
 set -eu
 LIMBIC=${1:-build/apps/limbic}
 BUILD=$(dirname "$(dirname "$LIMBIC")")
-"$LIMBIC" fly --scenario all --controller bel,pid,se3 --out results/control
+results/control/regenerate.sh "$LIMBIC"
 "$LIMBIC" fly worlds/moving.yaml --controller bel,pid --out results/codesign
 results/viewer/regenerate.sh "$LIMBIC"
 results/compare/regenerate.sh "$LIMBIC"
