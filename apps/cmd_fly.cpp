@@ -222,6 +222,18 @@ void applyConditions(const FlyOptions& o, Scenario& scenario) {
   scenario.plant_scaling.rotor_lag *= o.rotor_lag;
 }
 
+/// The plant's parameter factors by group (ParameterScaling), e.g. one Monte-Carlo draw.
+nlohmann::json plantFactorsJson(const ParameterScaling& p) {
+  return {{"mass", p.mass},
+          {"inertia", p.inertia},
+          {"arm_length", p.arm_length},
+          {"thrust_factor", p.thrust_factor},
+          {"drag_factor", p.drag_factor},
+          {"motor_constants", p.motor_constants},
+          {"motor_resistance", p.motor_resistance},
+          {"rotor_lag", p.rotor_lag}};
+}
+
 nlohmann::json conditionsJson(const Scenario& s) {
   const Wind& wind = s.disturbances.wind;
   const SensorNoise& noise = s.disturbances.noise;
@@ -231,8 +243,7 @@ nlohmann::json conditionsJson(const Scenario& s) {
           {"wind_gust_period_s", wind.gust_period_s},
           {"noise_std", {{"position_m", noise.position_m}, {"velocity_mps", noise.velocity_mps},
                          {"angle_rad", noise.angle_rad}, {"rate_radps", noise.rate_radps}}},
-          {"plant_mass_factor", s.plant_scaling.mass},
-          {"plant_rotor_lag_factor", s.plant_scaling.rotor_lag}};
+          {"plant_factors", plantFactorsJson(s.plant_scaling)}};
 }
 
 void createRunDir(const fs::path& dir) {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 namespace limbic {
@@ -15,6 +16,18 @@ namespace limbic {
 struct BelLearningRates {
   double amygdala = 0.0;       ///< K_v of eq. 2.11 / 6.7
   double orbitofrontal = 0.0;  ///< K_w of eq. 2.12 / 6.8
+};
+
+/// Convergence limits of a unit's learning step, in terms of the factor a = K·‖x‖² (x the inputs
+/// a weight sees).
+struct BelUnitLimits {
+  /// a below which the weight error contracts: Theorem 1's 2, or less when ES feeds back the
+  /// unit's own output (effortFeedbackBound).
+  double contraction_bound = 2.0;
+  /// Per-step cap on a: on a step whose SI would push a beyond it, both rates are scaled down
+  /// to meet it, so the condition holds by construction (a normalised LMS step). Infinite (off)
+  /// for the seed's units, whose rates are fixed.
+  double learning_guard = std::numeric_limits<double>::infinity();
 };
 
 /// A BEL unit with N sensory inputs SI_1..SI_N and one emotional signal ES.
@@ -38,7 +51,9 @@ class BelUnit {
  public:
   using Inputs = Eigen::Matrix<double, N, 1>;
 
-  explicit BelUnit(BelLearningRates rates = {}) : rates_(rates) { reset(); }
+  explicit BelUnit(BelLearningRates rates = {}, BelUnitLimits limits = {}) : rates_(rates), limits_(limits) {
+    reset();
+  }
 
   /// Weights back to 0 and the learning-rate report cleared.
   void reset() {
@@ -59,13 +74,13 @@ class BelUnit {
     const double thalamic_input = si.maxCoeff();
     const double amygdala = amygdalaOutput(si, thalamic_input);
     const double mo = amygdala - orbitofrontal_weights_.dot(si);
-    checkLearningRates(si, thalamic_input);
+    const double scale = checkLearningRates(si, thalamic_input);
     // eq. 2.11 / 6.7: the amygdala only learns upwards; learning stops when ES < A.
-    const double amygdala_gain = rates_.amygdala * std::max(0.0, es - amygdala);
+    const double amygdala_gain = scale * rates_.amygdala * std::max(0.0, es - amygdala);
     amygdala_weights_ += amygdala_gain * si;
     thalamic_weight_ += amygdala_gain * thalamic_input;
     // eq. 2.12 / 6.8: the orbitofrontal cortex inhibits whatever MO has in excess of ES.
-    orbitofrontal_weights_ += (rates_.orbitofrontal * (mo - es)) * si;
+    orbitofrontal_weights_ += (scale * rates_.orbitofrontal * (mo - es)) * si;
     return mo;
   }
 
@@ -83,7 +98,8 @@ class BelUnit {
   /// Theorem 1: the weight errors contract when |1 − K·SI²| < 1. For the vector unit the step
   /// is an LMS update whose contraction factor is 1 − K·‖x‖², with x the inputs seen by the
   /// weights (the amygdala also sees the thalamic input max SI). True when the last `step`
-  /// satisfied 0 < K·‖x‖² < 2 for both rates, or did not learn at all (SI = 0).
+  /// satisfied 0 < K·‖x‖² < the contraction bound for both rates, or did not learn at all (SI = 0).
+  /// Judged on the configured rates, before any learning guard scales them.
   bool lastUpdateContracting() const { return last_update_contracting_; }
   /// Number of `step` calls since `reset` whose rates broke Theorem 1's condition.
   std::uint64_t learningRateViolations() const { return learning_rate_violations_; }
@@ -93,20 +109,36 @@ class BelUnit {
     return amygdala_weights_.dot(si) + thalamic_weight_ * thalamic_input;
   }
 
-  void checkLearningRates(const Inputs& si, double thalamic_input) {
+  /// Records whether the configured rates meet the contraction bound on this step and returns
+  /// the factor (≤ 1) that brings them under the learning guard.
+  double checkLearningRates(const Inputs& si, double thalamic_input) {
     const double si_squared = si.squaredNorm();
     const double amygdala_factor = rates_.amygdala * (si_squared + thalamic_input * thalamic_input);
     const double orbitofrontal_factor = rates_.orbitofrontal * si_squared;
-    last_update_contracting_ = amygdala_factor < 2.0 && orbitofrontal_factor < 2.0;
+    const double largest = std::max(amygdala_factor, orbitofrontal_factor);
+    last_update_contracting_ = largest < limits_.contraction_bound;
     learning_rate_violations_ += last_update_contracting_ ? 0 : 1;
+    return largest > limits_.learning_guard ? limits_.learning_guard / largest : 1.0;
   }
 
   BelLearningRates rates_;
+  BelUnitLimits limits_;
   Inputs amygdala_weights_;
   Inputs orbitofrontal_weights_;
   double thalamic_weight_ = 0.0;
   bool last_update_contracting_ = true;
   std::uint64_t learning_rate_violations_ = 0;
 };
+
+/// The contraction bound of a unit whose emotional signal subtracts K7 times the unit's last
+/// output (ES_k = E − K7·MO_{k−1}, eq. 2.15's effort term). The weight error then follows
+/// g_{k+1} = (1 − a)·g_k − a·K7·g_{k−1} with a = K·‖x‖², whose roots lie inside the unit circle
+/// (Jury's test) iff a·K7 < 1 and a·(1 − K7) < 2: for K7 = 0 this is Theorem 1's a < 2.
+inline double effortFeedbackBound(double k7) {
+  double bound = 2.0;
+  if (k7 > 0.0) bound = std::min(bound, 1.0 / k7);
+  if (k7 < 1.0) bound = std::min(bound, 2.0 / (1.0 - k7));
+  return bound;
+}
 
 }  // namespace limbic

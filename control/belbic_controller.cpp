@@ -10,6 +10,18 @@ Eigen::Vector4d integralLimits(const BelbicGains& g) {
           g.axes[3].integral_limit};
 }
 
+/// The axis' BEL unit: its convergence condition includes eq. 2.15's effort feedback, and the
+/// effort-weighted form ("bel") learns under a guard at half that bound, so an error larger
+/// than any its rates were sized for cannot break Theorem 1. The eq. 2.17 ablation keeps the
+/// first round's fixed rates.
+BelUnit<1> unitOf(const BelbicGains& gains, int axis) {
+  const double bound = effortFeedbackBound(gains.axes[axis].effort_weight);
+  BelUnitLimits limits;
+  limits.contraction_bound = bound;
+  if (gains.emotional_signal == EmotionalSignal::kEffortPenalised) limits.learning_guard = 0.5 * bound;
+  return BelUnit<1>(gains.axes[axis].rates, limits);
+}
+
 double weighted(const Eigen::Vector3d& gains, const ErrorTerms& e) {
   return gains[0] * e.error + gains[1] * e.integral + gains[2] * e.rate;
 }
@@ -69,8 +81,7 @@ BelbicController::BelbicController(const BelbicGains& gains, const QuadrotorPara
       nominal_mass_kg_(nominal.mass_kg),
       gravity_mps2_(nominal.gravity_mps2),
       errors_(gains.position_xy, integralLimits(gains), nominal.gravity_mps2),
-      units_{BelUnit<1>(gains.axes[0].rates), BelUnit<1>(gains.axes[1].rates),
-             BelUnit<1>(gains.axes[2].rates), BelUnit<1>(gains.axes[3].rates)} {}
+      units_{unitOf(gains, 0), unitOf(gains, 1), unitOf(gains, 2), unitOf(gains, 3)} {}
 
 void BelbicController::reset() {
   startFlight();

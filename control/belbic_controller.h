@@ -17,8 +17,11 @@
 /// can only lose to that PID. The seed's eq. 2.15 lets ES weigh the control effort ("to reduce
 /// the energy expense"); "bel" does so with its last output, so learning settles where
 /// MO = (K4·e + K5·∫e + K6·ė)/(1 + K7) would hold for a steady error, and SI (its own gains)
-/// sets the direction the single learned weight can express. "belbic_pid_es" keeps eq. 2.17 as
-/// the ablation.
+/// sets the direction the single learned weight can express. "bel" also learns under a guard:
+/// on a step whose SI would take K·SI² past half the unit's convergence bound (Theorem 1, with
+/// the effort feedback's tighter bound, bel_unit.h), its rates are scaled down to meet it, so
+/// an error larger than the rates were sized for slows learning instead of making it diverge.
+/// "belbic_pid_es" keeps eq. 2.17 and fixed rates as the ablation.
 ///
 /// Gains schema (control/config/bel_gains.yaml, belbic_pid_es_gains.yaml):
 ///   controller: bel | belbic_pid_es

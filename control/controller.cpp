@@ -86,6 +86,7 @@ FitRecord FitRecord::fromYaml(const YAML::Node& node, const std::string& where) 
 
 YAML::Node FitRecord::toYaml() const {
   YAML::Node node;
+  node["scenarios"] = YAML::Node(YAML::NodeType::Sequence);
   for (const std::string& s : scenarios) node["scenarios"].push_back(s);
   node["max_iterations"] = max_iterations;
   node["effort_weight"] = effort_weight;

@@ -7,7 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
-#include <utility>
 
 namespace limbic {
 
@@ -24,11 +23,9 @@ struct TripleBounds {
 constexpr TripleBounds kPositionBounds{0.5, 20.0, 0.01, 5.0, 0.5, 20.0};   // [1/s², 1/s³, 1/s]
 constexpr TripleBounds kAltitudeBounds{1.0, 100.0, 0.01, 50.0, 0.5, 40.0};  // [N/m, N/(m·s), N·s/m]
 // The attitude integral's upper bound keeps the integral term alone (ki times the shipped
-// integral limit, 0.5 rad·s) to about a third of OS4's pitch authority at hover: a fit left free
-// to 10 raised BELBIC's ES integral to the bound, tracked the training set and went unstable
-// in the co-design loop.
+// integral limit, 0.5 rad·s) to about a third of OS4's pitch authority at hover; a larger one
+// lets a fit buy training-set tracking with an integral the rotors cannot deliver.
 constexpr TripleBounds kAttitudeBounds{0.2, 20.0, 0.01, 1.0, 0.02, 3.0};  // [N·m/rad, ...]
-constexpr std::pair<double, double> kEffortWeightBounds{0.01, 10.0};
 
 void addTriple(std::vector<TunableGain>& out, const std::string& name, const std::vector<std::string>& sections,
                const char* const keys[3], const TripleBounds& b) {
@@ -78,13 +75,28 @@ void validate(const GainTuningOptions& options, const std::vector<TunableGain>& 
   }
 }
 
+/// |U_i| the four rotors can produce at most, per channel: Σ_j |M_ij|·Ω_max² with M the
+/// mixer's matrix (eq. 6.2). An exploding controller can ask for any finite U; beyond this it
+/// means no more effort, and unclamped its square would overflow the cost.
+ControlInput inputBounds(const QuadrotorParams& nominal) {
+  const Mixer mixer(nominal);
+  ControlInput bounds = ControlInput::Zero();
+  for (int rotor = 0; rotor < 4; ++rotor) {
+    Eigen::Vector4d speeds = Eigen::Vector4d::Zero();
+    speeds[rotor] = nominal.rotor_speed_max_radps;
+    bounds += mixer.forward(speeds).cwiseAbs();
+  }
+  return bounds;
+}
+
 /// The residual vector of one gain set (see the file comment): flies every scenario.
 class TuningResiduals {
  public:
   TuningResiduals(const ControllerGains& base, const std::vector<TunableGain>& tunables,
                   const std::vector<Scenario>& scenarios, const QuadrotorParams& nominal,
                   const GainTuningOptions& options)
-      : base_(base), tunables_(tunables), scenarios_(scenarios), nominal_(nominal), options_(options) {
+      : base_(base), tunables_(tunables), scenarios_(scenarios), nominal_(nominal), options_(options),
+        input_bounds_(inputBounds(nominal)) {
     options_.run.record_log = true;
     for (const Scenario& s : scenarios_) {
       steps_.push_back(static_cast<int>(std::llround(s.duration_s * options_.run.simulation.control_rate_hz)));
@@ -129,10 +141,6 @@ class TuningResiduals {
     const double scale = 1.0 / std::sqrt(static_cast<double>(steps) * static_cast<double>(scenarios_.size()));
     const double effort_scale = std::sqrt(options_.effort_weight) * scale;
     const double hover_thrust_n = nominal_.mass_kg * nominal_.gravity_mps2;
-    // An exploding controller can ask for any finite U; beyond what all four rotors together
-    // could give it means no more, and unclamped its square would overflow the cost.
-    const double max_deviation = 4.0 * nominal_.thrust_factor * nominal_.rotor_speed_max_radps *
-                                 nominal_.rotor_speed_max_radps;
     for (int k = 0; k < steps; ++k) {
       // The log ends where a diverged flight stopped; it holds only finite samples.
       const bool flown = k < static_cast<int>(log.size());
@@ -144,7 +152,7 @@ class TuningResiduals {
       if (options_.effort_weight <= 0.0) continue;
       for (int i = 0; i < 4; ++i) {
         const double deviation = flown ? log[k].desired_input[i] - (i == 0 ? hover_thrust_n : 0.0) : 0.0;
-        *r++ = effort_scale * std::clamp(deviation, -max_deviation, max_deviation);
+        *r++ = effort_scale * std::clamp(deviation, -input_bounds_[i], input_bounds_[i]);
       }
     }
     return r;
@@ -155,6 +163,7 @@ class TuningResiduals {
   std::vector<Scenario> scenarios_;
   QuadrotorParams nominal_;
   GainTuningOptions options_;
+  ControlInput input_bounds_;
   std::vector<int> steps_;
 };
 
@@ -213,10 +222,8 @@ std::vector<TunableGain> defaultTunableGains(const std::string& controller) {
       addTriple(gains, "altitude", {"altitude"}, keys, kAltitudeBounds);
       addTriple(gains, "attitude", {"roll", "pitch"}, keys, kAttitudeBounds);
     }
-    if (controller == "bel") {  // eq. 2.15's effort weight K_l7, dimensionless
-      gains.push_back({"altitude.k7", {"altitude.k7"}, kEffortWeightBounds.first, kEffortWeightBounds.second});
-      gains.push_back({"attitude.k7", {"roll.k7", "pitch.k7"}, kEffortWeightBounds.first, kEffortWeightBounds.second});
-    }
+    // "bel"'s effort weight K_l7 stays as set: at the learning fixed point MO = E/(1 + K7), so
+    // K7 trades freely against K_l4..K_l6 and tuning both leaves the problem without a minimum.
   } else {
     throw std::invalid_argument("tune: no default gain set for controller '" + controller +
                                 "' (known: bel|belbic_pid_es|pid|se3)");

@@ -8,7 +8,7 @@
 /// Residuals, for each scenario s with N_s control steps and S scenarios:
 ///   r = (p_ref − p)(t_k) / sqrt(N_s·S)                      tracking, 3 per step
 ///   r = sqrt(w / (N_s·S)) · clamp(U − U_hover)(t_k)       effort, 4 per step, if w > 0, each
-///                                                         clamped to ±4·b·Ω_max² (all rotors)
+///                                                         channel clamped to what all rotors give
 /// so the tracking part of the cost ½Σr² is ½·mean_s RMSE_s², the scenarios counting equally
 /// whatever their length. Derivatives: central differences of the whole simulation
 /// (ceres::DynamicNumericDiffCostFunction). A flight that diverges keeps a finite residual: every
@@ -39,8 +39,9 @@ struct TunableGain {
 };
 
 /// The default parameter set of a controller: for "pid" kp, ki, kd of the X/Y loop, the altitude
-/// loop and the (shared) roll/pitch loop; for "bel" the same X/Y loop plus K_l1..K_l6 of the
-/// altitude unit and the shared roll/pitch unit; for "se3" k_x, k_v and the shared roll/pitch
+/// loop and the (shared) roll/pitch loop; for "bel" and "belbic_pid_es" the same X/Y loop plus
+/// K_l1..K_l6 of the altitude unit and the shared roll/pitch unit (not bel's K_l7, see
+/// gain_tuning.cpp); for "se3" k_x, k_v and the shared roll/pitch
 /// k_R, k_Ω. Yaw is left out: no scenario moves the yaw
 /// reference, so its gains have no gradient. Throws std::invalid_argument for other names.
 std::vector<TunableGain> defaultTunableGains(const std::string& controller);

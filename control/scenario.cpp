@@ -11,7 +11,7 @@ namespace limbic {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+constexpr double kDegPerRad = 180.0 / EIGEN_PI;
 constexpr double kMaxStableAttitudeDeg = 60.0;
 constexpr double kMaxStablePositionErrorM = 50.0;
 
@@ -82,7 +82,7 @@ Scenario windy(const QuadrotorParams& nominal) {
 }
 
 Scenario noisy() {
-  constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+  constexpr double kRadPerDeg = EIGEN_PI / 180.0;
   Scenario s = square();
   s.name = "noise";
   s.disturbances.noise = {0.01, 0.02, 0.3 * kRadPerDeg, 0.6 * kRadPerDeg};
@@ -159,10 +159,19 @@ const std::vector<std::string> kHeldOutSuite = {"sustained_torque", "wind",     
                                                 "takeoff_ramp",     "montecarlo",   "rotor_lag",
                                                 "mass"};
 
+double tiltDeg(const QuadrotorState& state) {
+  const auto euler = state.euler();
+  return kDegPerRad * std::acos(std::clamp(std::cos(euler[0]) * std::cos(euler[1]), -1.0, 1.0));
+}
+
+double yawErrorDeg(const FlightSample& sample) {
+  return kDegPerRad * std::abs(std::remainder(sample.state.euler()[2] - sample.reference.yaw_rad, 2.0 * EIGEN_PI));
+}
+
+/// max |φ|, |θ| and |ψ − ψ_ref|, the attitude the seed's figures show.
 double attitudeDeviationDeg(const FlightSample& sample) {
   const auto euler = sample.state.euler();
-  const double yaw_error = std::remainder(euler[2] - sample.reference.yaw_rad, 2.0 * 3.14159265358979323846);
-  return kDegPerRad * std::max({std::abs(euler[0]), std::abs(euler[1]), std::abs(yaw_error)});
+  return std::max({kDegPerRad * std::abs(euler[0]), kDegPerRad * std::abs(euler[1]), yawErrorDeg(sample)});
 }
 
 /// What the metrics compare a flight against, fixed before it starts.
@@ -205,12 +214,12 @@ class MetricsAccumulator {
     assert(sample.state.x.allFinite() && sample.desired_input.allFinite());
     const Eigen::Vector3d position = sample.state.position();
     const double error_m = (sample.reference.position_m - position).norm();
-    const double attitude_deg = attitudeDeviationDeg(sample);
+    const double tilt_deg = tiltDeg(sample.state);
     squared_error_sum_ += error_m * error_m;
     ++samples_;
     m_.max_position_error_m = std::max(m_.max_position_error_m, error_m);
-    m_.max_attitude_deg = std::max(m_.max_attitude_deg, attitude_deg);
-    m_.max_tilt_deg = std::max(m_.max_tilt_deg, tiltDeg(sample.state));
+    m_.max_attitude_deg = std::max(m_.max_attitude_deg, attitudeDeviationDeg(sample));
+    m_.max_tilt_deg = std::max(m_.max_tilt_deg, tilt_deg);
     m_.control_effort += sample.desired_input.squaredNorm() * dt_s;
     const ControlInput deviation = sample.desired_input - ControlInput(f_.hover_thrust_n, 0.0, 0.0, 0.0);
     m_.effort_deviation += deviation.cwiseAbs2() * dt_s;
@@ -221,10 +230,12 @@ class MetricsAccumulator {
       if (!settled_) last_outside_band_s_ = sample.time_s;
     }
     if (sample.time_s >= f_.flight_end_s - kSteadyWindowS) {
-      steady_error_sum_ += error_m;
+      steady_error_sum_ += sample.reference.position_m - position;
       ++steady_samples_;
     }
-    return attitude_deg <= kMaxStableAttitudeDeg && error_m <= kMaxStablePositionErrorM;
+    // The envelope bounds the tilt (the angle the thrust leaves vertical), not roll and pitch
+    // one by one, which would let the thrust axis lean to 75° while each stays under 60°.
+    return std::max(tilt_deg, yawErrorDeg(sample)) <= kMaxStableAttitudeDeg && error_m <= kMaxStablePositionErrorM;
   }
 
   FlightMetrics finish(bool stable, double flight_time_s) {
@@ -244,15 +255,13 @@ class MetricsAccumulator {
     m_.settling_time_s = settled_ && stable ? std::max(0.0, last_outside_band_s_ - f_.reference_end_s)
                                             : kNone;
     const bool steady_window = stable && f_.reference_end_s <= f_.flight_end_s - kSteadyWindowS;
-    m_.steady_offset_m = steady_window && steady_samples_ > 0 ? steady_error_sum_ / steady_samples_ : kNone;
+    m_.steady_offset_m = steady_window && steady_samples_ > 0 ? (steady_error_sum_ / steady_samples_).norm() : kNone;
+    // Overshoot exists only for a flight that lived past the end of its reference.
+    if (flight_time_s < f_.reference_end_s) m_.overshoot_m = kNone;
     return m_;
   }
 
  private:
-  static double tiltDeg(const QuadrotorState& state) {
-    const auto euler = state.euler();
-    return kDegPerRad * std::acos(std::clamp(std::cos(euler[0]) * std::cos(euler[1]), -1.0, 1.0));
-  }
   bool atSpeedLimit(const Eigen::Vector4d& command_radps) const {
     constexpr double kRelativeTolerance = 1e-9;
     const double tolerance = kRelativeTolerance * f_.rotor_speed_max_radps;
@@ -266,7 +275,7 @@ class MetricsAccumulator {
   std::uint64_t samples_ = 0;
   bool settled_ = false;
   double last_outside_band_s_ = 0.0;
-  double steady_error_sum_ = 0.0;
+  Eigen::Vector3d steady_error_sum_ = Eigen::Vector3d::Zero();
   std::uint64_t steady_samples_ = 0;
 };
 
@@ -383,7 +392,11 @@ std::unique_ptr<Controller> warmedUp(const Controller& controller, const Scenari
   sim.reset(hoverState(sim.plant(), training.start_position_m), /*warm=*/true);
   const auto control_steps = static_cast<std::uint64_t>(std::llround(training.duration_s / sim.controlPeriod_s()));
   for (std::uint64_t k = 0; k < control_steps; ++k) {
-    if (!sim.step(training.reference->sample(sim.time_s()))) break;
+    if (!sim.step(training.reference->sample(sim.time_s()))) {
+      // What a diverged flight taught is no warm start.
+      throw std::runtime_error("warm-up flight '" + training.name + "' of " + controller.name() + " diverged at t = " +
+                               std::to_string(sim.divergedAt_s()) + " s");
+    }
   }
   return sim.controller().clone();
 }

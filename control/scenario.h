@@ -35,6 +35,8 @@
 ///   takeoff_ramp      the 1 m take-off as a ramp at 0.5 m/s with 0.5 m/s² ramps, 10 s.
 ///   montecarlo        kMonteCarloDraws squares, each plant parameter group drawn independently
 ///                     and uniformly within ±10 % (montecarlo_01 ...), reproducible from the seed.
+///                     The DC rotor's lag is J_r over the motor damping and J_r belongs to two
+///                     groups (inertia and rotor lag), so the rotor response varies by up to ±21 %.
 ///   rotor_lag         squares with the rotor time constant × kRotorLagFactors (rotor_lag_x1.00
 ///                     ...), to find where each controller stops flying.
 ///   mass              squares with the plant mass × kMassFactors (mass_x0.80 ...).
@@ -93,7 +95,7 @@ double pitchAuthorityAtHover(const QuadrotorParams& params);
 /// only the first flight_time_s seconds. NaN marks a metric that does not exist (settling
 /// never reached, energy with first-order rotors, RMSE of a flight with no finite step).
 struct FlightMetrics {
-  bool stable = false;  ///< finite, attitude within 60°, position error within 50 m, to the end
+  bool stable = false;  ///< finite, tilt and yaw error within 60°, position error within 50 m, to the end
   bool diverged = false;  ///< stopped at a non-finite state, input or rotor command
   double diverged_at_s = std::numeric_limits<double>::quiet_NaN();  ///< end of the diverged period
   double rmse_position_m = 0.0;
@@ -101,13 +103,13 @@ struct FlightMetrics {
   double max_attitude_deg = 0.0;  ///< max |φ|, |θ| and |ψ − ψ_ref|
   double max_tilt_deg = 0.0;      ///< max angle between the thrust axis and vertical
   /// After the reference stops: how far the vehicle goes past the final point along the final
-  /// approach direction (a set-point's from the start), ≥ 0.
+  /// approach direction (a set-point's from the start), ≥ 0; NaN for a flight that ended first.
   double overshoot_m = 0.0;
   /// Time after the reference stops until the position error stays within the settling band;
   /// NaN if it is outside the band at the end.
   double settling_time_s = 0.0;
-  /// Mean position error over the last kSteadyWindowS of a flight whose reference stood still
-  /// for at least that long; NaN otherwise.
+  /// Norm of the mean position error vector (the bias, not the spread) over the last
+  /// kSteadyWindowS of a flight whose reference stood still for at least that long; NaN otherwise.
   double steady_offset_m = 0.0;
   double control_effort = 0.0;  ///< ∫ Σ U_i² dt of the desired inputs (mostly hover thrust)
   /// ∫ (U_i − U_i,hover)² dt per channel, U_hover = (m·g, 0, 0, 0) of the nominal model:
@@ -155,7 +157,8 @@ FlightResult runScenario(const Scenario& scenario, const Controller& controller,
                          const QuadrotorParams& nominal, const RunOptions& options = {});
 
 /// `controller` after flying `training` from a reset: a learning controller keeps what it has
-/// learned (BELBIC's weights); the others come back as they went.
+/// learned (BELBIC's weights); the others come back as they went. Throws std::runtime_error
+/// when the warm-up flight diverges.
 std::unique_ptr<Controller> warmedUp(const Controller& controller, const Scenario& training,
                                      const QuadrotorParams& nominal, const RunOptions& options = {});
 

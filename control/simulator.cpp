@@ -64,8 +64,9 @@ ClosedLoopSimulator::ClosedLoopSimulator(const QuadrotorParams& nominal, const Q
   control_period_s_ = 1.0 / config.control_rate_hz;
   physics_dt_s_ = control_period_s_ / physics_steps_per_control_;
   physics_rate_hz_ = config.control_rate_hz * physics_steps_per_control_;
-  // Warm: a controller handed over with learned weights keeps them until reset(initial).
-  reset(hoverState(plant_, Eigen::Vector3d::Zero()), /*warm=*/true);
+  // The controller is used as handed over (learned weights and all) until reset() says cold
+  // or warm.
+  resetFlight(hoverState(plant_, Eigen::Vector3d::Zero()));
 }
 
 void ClosedLoopSimulator::reset(const QuadrotorState& initial, bool warm) {
@@ -74,6 +75,10 @@ void ClosedLoopSimulator::reset(const QuadrotorState& initial, bool warm) {
   } else {
     controller_->reset();
   }
+  resetFlight(initial);
+}
+
+void ClosedLoopSimulator::resetFlight(const QuadrotorState& initial) {
   state_ = initial;
   time_s_ = 0.0;
   desired_input_.setZero();

@@ -86,7 +86,8 @@ class ClosedLoopSimulator {
                       Disturbances disturbances = {});
 
   /// Back to t = 0 at `initial`, with a fresh noise generator and a reset controller, or
-  /// (`warm`) one that keeps what it has learned (Controller::startFlight).
+  /// (`warm`) one that keeps what it has learned (Controller::startFlight). A new simulator
+  /// starts at hover at the origin with the controller as it was handed over.
   void reset(const QuadrotorState& initial, bool warm = false);
   /// Advances one control period tracking `reference`. Returns false, leaving everything at the
   /// end of the last finite period, when this period diverged (or an earlier one did).
@@ -109,6 +110,8 @@ class ClosedLoopSimulator {
   Controller& controller() { return *controller_; }
 
  private:
+  /// Time, state, logs and noise back to the start of a flight at `initial`; the controller as it is.
+  void resetFlight(const QuadrotorState& initial);
   QuadrotorState measure();
   /// Integrates one control period of `rotor_command` into `state` and `energy_j`, starting
   /// after physics step `first_step`; false as soon as the state is no longer finite.

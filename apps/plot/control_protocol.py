@@ -115,16 +115,19 @@ def stable_range(points):
 
 def held_out_table(rows, controllers):
     table = by_key(rows)
-    head = "| controller | " + " | ".join(SINGLE_HELD_OUT) + " | Monte-Carlo mean / worst (stable) | rotor-lag margin | stable mass range |"
+    head = ("| controller | " + " | ".join(SINGLE_HELD_OUT) +
+            " | Monte-Carlo mean / worst over stable draws | rotor-lag margin | mass ×0.8 … ×1.6 |")
     lines = [head, "|" + "---|" * (len(SINGLE_HELD_OUT) + 4)]
     for c in controllers:
         mc = monte_carlo(rows, c)
         margin = lag_margin(sweep(rows, "rotor_lag", c))
         mass = stable_range(sweep(rows, "mass", c))
         cells = [rmse_text(table.get((s, c))) for s in SINGLE_HELD_OUT]
-        mc_text = f"{number(mc['mean'], 4)} / {number(mc['worst'], 4)} ({mc['stable']}/{mc['draws']})"
+        mc_text = f"{number(mc['mean'], 4)} / {number(mc['worst'], 4)} ({mc['stable']}/{mc['draws']} stable)"
         margin_text = "fails at ×1" if margin is None else f"×{margin:g}"
         mass_text = "none" if mass is None else f"×{mass[0]:g} … ×{mass[1]:g}"
+        if mass is not None and all(r["stable"] for _, r in sweep(rows, "mass", c)):
+            mass_text = "no failure in the grid"
         lines.append(f"| {c} | " + " | ".join(cells) + f" | {mc_text} | {margin_text} | {mass_text} |")
     return lines
 
@@ -134,40 +137,57 @@ def rmse(table, scenario, controller):
     return None if r is None or not r["stable"] else r["rmse_position_m"]
 
 
+def added_error(table, scenario, controller):
+    """RMSE a disturbance adds to the same controller's undisturbed square; None if it left the envelope."""
+    disturbed, clean = rmse(table, scenario, controller), rmse(table, "square", controller)
+    return None if disturbed is None or clean is None else disturbed - clean
+
+
 def verdict_disturbance(table, bel_rows):
-    """Seed claim: BELBIC rejects disturbances better than the PID."""
-    scenarios = ["disturbance", "sustained_torque", "wind"]
+    """Seed claim: BELBIC rejects disturbances better than the PID. Judged by the RMSE each
+    disturbance adds to the controller's own undisturbed square, so tracking skill is not counted;
+    a flight that leaves the envelope loses to one that does not."""
     lines = []
     wins = 0
     compared = 0
     for bel in bel_rows:
-        for s in scenarios:
-            b, p = rmse(table, s, bel), rmse(table, s, "pid")
+        for s in ["disturbance", "sustained_torque", "wind"]:
+            b, p = added_error(table, s, bel), added_error(table, s, "pid")
             compared += 1
-            wins += b is not None and p is not None and b < p
-            lines.append(f"{s} {bel} {'unstable' if b is None else f'{b:.4f}'} vs pid "
-                         f"{'unstable' if p is None else f'{p:.4f}'} m")
+            wins += b is not None and (p is None or b < p)
+            lines.append(f"{s} {bel} {'unstable' if b is None else f'+{b:.4f}'} vs pid "
+                         f"{'unstable' if p is None else f'+{p:.4f}'} m")
     verdict = "reproduced" if wins == compared else "partly" if wins else "refuted"
-    return verdict, f"BELBIC lower RMSE than the PID in {wins} of {compared}: " + "; ".join(lines)
+    return verdict, (f"RMSE added to the controller's own square; BELBIC adds less than the PID in {wins} of "
+                     f"{compared}: " + "; ".join(lines))
 
 
 def verdict_uncertainty(table, rows, bel_rows):
-    """Seed claim: the PID fails under ±10 % parameter uncertainty and BELBIC does not."""
-    plants = ["uncertainty_plus10", "uncertainty_minus10", "uncertainty_adverse"]
+    """Seed claim: the PID fails under ±10 % parameter uncertainty and BELBIC does not. Judged on
+    the seed's two plants and the Monte-Carlo draws (all within ±10 %); the adverse plant (every
+    parameter 10 % off the harmful way) is reported beside it."""
+    plants = ["uncertainty_plus10", "uncertainty_minus10"]
 
     def holds(controller):
         seed_stable = sum(1 for s in plants if rmse(table, s, controller) is not None)
-        return seed_stable, monte_carlo(rows, controller)
+        mc = monte_carlo(rows, controller)
+        adverse = "stable" if rmse(table, "uncertainty_adverse", controller) is not None else "leaves the envelope"
+        return seed_stable, mc, seed_stable == len(plants) and not mc["worst_unstable"], adverse
 
-    pid_seed, pid_mc = holds("pid")
-    pid_holds = pid_seed == len(plants) and not pid_mc["worst_unstable"]
-    parts = [f"the PID stays stable on {pid_seed}/{len(plants)} of the seed's and adverse plants and on "
+    pid_seed, pid_mc, pid_holds, pid_adverse = holds("pid")
+    parts = [f"the PID stays in the envelope on {pid_seed}/{len(plants)} of the seed's plants and on "
              f"{pid_mc['stable']}/{pid_mc['draws']} Monte-Carlo plants (mean {number(pid_mc['mean'], 4)}, "
-             f"worst {number(pid_mc['worst'], 4)} m)"]
+             f"worst stable {number(pid_mc['worst'], 4)} m); on the adverse plant it {pid_adverse}"]
+    bel_hold = False
     for bel in bel_rows:
-        seed_stable, mc = holds(bel)
-        parts.append(f"{bel} on {seed_stable}/{len(plants)} and {mc['stable']}/{mc['draws']}")
-    return ("refuted" if pid_holds else "reproduced"), "; ".join(parts)
+        seed_stable, mc, holds_all, adverse = holds(bel)
+        bel_hold = bel_hold or holds_all
+        parts.append(f"{bel}: {seed_stable}/{len(plants)} and {mc['stable']}/{mc['draws']}, adverse: {adverse}")
+    if pid_holds:
+        verdict = "refuted"
+    else:
+        verdict = "reproduced" if bel_hold else "partly (the PID fails, and so does every BELBIC)"
+    return verdict, "; ".join(parts)
 
 
 def write_figure(rows, controllers, path):
@@ -201,7 +221,7 @@ def main():
     seed = read_rows(os.path.join(out, "seed", "table.json"))
     held_out = read_rows(os.path.join(out, "heldout", "table.json"))
     controllers = controllers_of(training)
-    seed_table = by_key(seed + held_out)
+    seed_table = by_key(training + seed + held_out)
     bel_rows = [c for c in controllers if c.startswith("bel")]
     d_verdict, d_text = verdict_disturbance(seed_table, bel_rows)
     u_verdict, u_text = verdict_uncertainty(by_key(seed), seed + held_out, bel_rows)
@@ -227,7 +247,7 @@ def main():
     lines += ["", "## Verdicts on chapter 2's claims", "",
               "| claim | verdict | measured |", "|---|---|---|",
               f"| BELBIC rejects disturbances better than the PID (pulse, sustained torque, wind) | **{d_verdict}** | {d_text} |",
-              f"| the PID fails under ±10 % parameter uncertainty | **{u_verdict}** | {u_text} |", ""]
+              f"| the PID fails under ±10 % parameter uncertainty (BELBIC does not) | **{u_verdict}** | {u_text} |", ""]
     with open(os.path.join(out, "README.md"), "w") as f:
         f.write("\n".join(lines))
     write_figure(held_out, controllers, os.path.join(out, "robustness.png"))

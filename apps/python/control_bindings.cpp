@@ -42,6 +42,10 @@ py::dict metricsDict(const FlightMetrics& m) {
   d["max_tilt_deg"] = optionalNumber(m.max_tilt_deg);
   d["steady_offset_m"] = optionalNumber(m.steady_offset_m);
   d["rotor_saturation_s"] = optionalNumber(m.rotor_saturation_s);
+  d["learning_rate_violations"] = m.learning_rate_violations;
+  for (int i = 0; i < 4; ++i) {
+    d[("effort_deviation_u" + std::to_string(i + 1)).c_str()] = optionalNumber(m.effort_deviation[i]);
+  }
   d["settling_time_s"] = optionalNumber(m.settling_time_s);
   d["control_effort"] = optionalNumber(m.control_effort);
   d["energy_j"] = optionalNumber(m.energy_j);

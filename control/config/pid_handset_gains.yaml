@@ -1,7 +1,5 @@
-# The hand-tuned cascaded PID gains shipped before the Ceres fit; kept as the documented start
-# of `limbic tune` that produced pid_gains.yaml (see its header). Schema: control/pid_controller.h.
-# That fit holds altitude.ki here (--fix): freed, the fit raises it to 2.3 for the adverse plant
-# and the 1 m take-off step then overshoots by 2.4 cm through integral wind-up for over a second.
+# The hand-tuned cascaded PID gains: the start of pid_gains.yaml's fit (its `fit` section and
+# results/tune/regenerate.sh say how). Schema: control/pid_controller.h.
 # Outer loop: desired horizontal acceleration [m/s²] from X/Y errors.
 # Inner loops: U1 correction [N] from the altitude error [m]; U2..U4 [N·m] from angle errors [rad].
 controller: pid

@@ -117,9 +117,9 @@ TEST(FlyOutputs, PayloadWindAndRotorLagReachThePlantAndTheSummary) {
   const nlohmann::json heavy = takeoffSummary("payload", {"--payload", "0.3"});
   const nlohmann::json windy = takeoffSummary("wind", {"--wind", "0.3,-0.2,0"});
   const nlohmann::json laggy = takeoffSummary("lag", {"--rotor-lag", "2"});
-  EXPECT_DOUBLE_EQ(nominal["conditions"]["plant_mass_factor"].get<double>(), 1.0);
-  EXPECT_DOUBLE_EQ(heavy["conditions"]["plant_mass_factor"].get<double>(), 1.3);
-  EXPECT_DOUBLE_EQ(laggy["conditions"]["plant_rotor_lag_factor"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(nominal["conditions"]["plant_factors"]["mass"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(heavy["conditions"]["plant_factors"]["mass"].get<double>(), 1.3);
+  EXPECT_DOUBLE_EQ(laggy["conditions"]["plant_factors"]["rotor_lag"].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(windy["conditions"]["wind_mean_force_n"][0].get<double>(), 0.3);
   // The nominal take-off is a pure climb; each condition makes it worse in its own way.
   EXPECT_GT(heavy["rmse_position_m"].get<double>(), nominal["rmse_position_m"].get<double>());

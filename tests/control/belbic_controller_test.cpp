@@ -48,6 +48,44 @@ TEST(Belbic, OnlyTheEffortFormTakesK7) {
   EXPECT_EQ(test::defaultController("belbic_pid_es")->name(), "belbic_pid_es");
 }
 
+/// |MO − fixed point| after 400 steps of one unit whose ES feeds back k7 times its last output,
+/// with learning factor a = K·SI² on a constant SI; and the unit's violation count.
+std::pair<double, std::uint64_t> effortFeedbackRun(double k7, double a) {
+  const double si = 1.0;
+  const double tracking = 0.5;
+  BelUnitLimits limits;
+  limits.contraction_bound = effortFeedbackBound(k7);
+  BelUnit<1> unit(BelLearningRates{0.5 * a, a}, limits);
+  double mo = 0.0;
+  for (int k = 0; k < 400; ++k) mo = unit.step(si, tracking - k7 * mo);
+  return {std::abs(mo - tracking / (1.0 + k7)), unit.learningRateViolations()};
+}
+
+TEST(Belbic, TheEffortFeedbackTightensTheorem1AndTheCheckKnowsIt) {
+  // K7 = 0.93: the delayed feedback's bound is 1/K7 (about 1.075), below Theorem 1's 2.
+  EXPECT_NEAR(effortFeedbackBound(0.93), 1.0 / 0.93, 1e-12);
+  EXPECT_EQ(effortFeedbackBound(0.0), 2.0);
+  const auto [converged_error, none] = effortFeedbackRun(0.93, 0.9);
+  EXPECT_LT(converged_error, 1e-6);
+  EXPECT_EQ(none, 0u);
+  const auto [diverged_error, violations] = effortFeedbackRun(0.93, 1.2);  // a < 2, yet beyond 1/K7
+  EXPECT_GT(diverged_error, 1.0);
+  EXPECT_EQ(violations, 400u);
+}
+
+TEST(Belbic, TheLearningGuardKeepsAnOverlargeRateConvergent) {
+  // The configured rate breaks the bound (counted), the guard scales each step back under it.
+  const double k7 = 0.93;
+  BelUnitLimits limits;
+  limits.contraction_bound = effortFeedbackBound(k7);
+  limits.learning_guard = 0.5 * limits.contraction_bound;
+  BelUnit<1> unit(BelLearningRates{0.6, 1.2}, limits);
+  double mo = 0.0;
+  for (int k = 0; k < 400; ++k) mo = unit.step(1.0, 0.5 - k7 * mo);
+  EXPECT_NEAR(mo, 0.5 / (1.0 + k7), 1e-6);
+  EXPECT_EQ(unit.learningRateViolations(), 400u);
+}
+
 TEST(Belbic, ShippedRatesKeepTheorem1OnTheTrainingFlights) {
   for (const std::string name : {"takeoff", "square"}) {
     EXPECT_EQ(test::fly(name, "bel").metrics.learning_rate_violations, 0u) << name;

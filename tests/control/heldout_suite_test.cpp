@@ -80,7 +80,8 @@ TEST(Payload, ChangesThePlantAndNeverTheControllersModel) {
   const double nominal_weight = test::os4().mass_kg * test::os4().gravity_mps2;
   EXPECT_NEAR(flight.log.front().desired_input[0], nominal_weight, 1e-9);
   EXPECT_TRUE(flight.metrics.stable);
-  EXPECT_GT(flight.metrics.steady_offset_m, 0.0);
+  // A feed-forward 30 % short leaves a bias the nominal square does not have.
+  EXPECT_GT(flight.metrics.steady_offset_m, 10.0 * test::fly("square", "pid").metrics.steady_offset_m);
 }
 
 TEST(FigureEight, StartsAndEndsAtRestAndItsDerivativesAgree) {
@@ -119,12 +120,30 @@ TEST(FlightMetrics, APerfectHoverCostsNoEffortAboveHoverAndHasNoOffset) {
   }
 }
 
+/// max(0, (p − p_final)·d̂) over the samples from the reference's end on.
+double overshootAlong(const FlightResult& flight, double reference_end_s, const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d final_point = flight.log.back().reference.position_m;
+  double overshoot = 0.0;
+  for (const FlightSample& s : flight.log) {
+    if (s.time_s >= reference_end_s) overshoot = std::max(overshoot, (s.state.position() - final_point).dot(direction));
+  }
+  return overshoot;
+}
+
 TEST(FlightMetrics, OvershootIsMeasuredAlongTheFinalApproach) {
+  // A set-point: from the start towards it (+z for the take-off).
   const FlightResult takeoff = test::fly("takeoff", "pid");
-  double highest = 0.0;
-  for (const FlightSample& s : takeoff.log) highest = std::max(highest, s.state.position().z());
-  const double set_point = takeoff.log.front().reference.position_m.z();
-  EXPECT_NEAR(takeoff.metrics.overshoot_m, std::max(0.0, highest - set_point), 1e-12);
+  EXPECT_NEAR(takeoff.metrics.overshoot_m, overshootAlong(takeoff, 0.0, Eigen::Vector3d::UnitZ()), 1e-12);
+  EXPECT_GT(takeoff.metrics.overshoot_m, 0.0);
+  // Waypoints: the last leg's direction (+x into (3,1,2) for the square), after the reference ends.
+  const Scenario square = makeScenarios("square", test::os4()).front();
+  const FlightResult flight = runScenario(square, *test::defaultController("pid"), test::os4());
+  const double end_s = square.reference->endTime_s();
+  EXPECT_NEAR(flight.metrics.overshoot_m, overshootAlong(flight, end_s, Eigen::Vector3d::UnitX()), 1e-12);
+  // A flight that ended before its reference did has no overshoot to report.
+  Scenario cut = square;
+  cut.duration_s = 0.5 * end_s;
+  EXPECT_TRUE(std::isnan(runScenario(cut, *test::defaultController("pid"), test::os4()).metrics.overshoot_m));
 }
 
 TEST(FlightMetrics, ATorqueBeyondTheAuthoritySaturatesTheRotors) {
@@ -151,8 +170,21 @@ TEST(WarmStart, BelbicKeepsWhatItLearnedAndThePidHasNothingToKeep) {
   const double nominal_weight = test::os4().mass_kg * test::os4().gravity_mps2;
   EXPECT_NEAR(bel_cold.log.front().desired_input[0], nominal_weight, 1e-9);
   EXPECT_GT(std::abs(bel_warm.log.front().desired_input[0] - nominal_weight), 1e-3);
-  // A warm flight reports its own learning-rate violations, not the training flight's.
-  EXPECT_LE(bel_warm.metrics.learning_rate_violations, bel_warm.metrics.sim_steps);
+}
+
+TEST(WarmStart, AFlightCountsItsOwnLearningRateViolationsOnly) {
+  // Altitude rates far past Theorem 1's bound make the training climb break it; a perfect hover
+  // afterwards (no error, so SI = 0 and nothing is learned) must report none of those.
+  ControllerGains gains = defaultControllerGains("bel");
+  gains.gains["altitude"]["kv"] = 0.05;
+  const auto reckless = makeController(gains, test::os4());
+  const auto trained = warmedUp(*reckless, makeScenarios("takeoff", test::os4()).front(), test::os4());
+  ASSERT_GT(trained->learningRateViolations(), 0u);
+  Scenario hover = makeScenarios("takeoff", test::os4()).front();
+  hover.start_position_m = hover.reference->sample(0.0).position_m;
+  RunOptions warm;
+  warm.warm = true;
+  EXPECT_EQ(runScenario(hover, *trained, test::os4(), warm).metrics.learning_rate_violations, 0u);
 }
 
 }  // namespace

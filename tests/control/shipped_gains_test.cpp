@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "control/gain_tuning.h"
 #include "fixtures.h"
@@ -41,6 +43,23 @@ TEST(ShippedGains, EveryControllerHadTheSameBudgetAndStartingRule) {
     const std::string init = std::string(LIMBIC_SOURCE_DIR) + "/" + fit.init;
     ASSERT_TRUE(std::filesystem::exists(init)) << init;
     EXPECT_EQ(loadControllerGains(init).controller, controller);
+  }
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ShippedGains, AreTheFitsThatResultsTuneRecords) {
+  // results/tune/regenerate.sh writes the fits there; the shipped files must be those copies.
+  for (const std::string& controller : kFittedControllers) {
+    const std::string file = controller + "_gains.yaml";
+    const std::string shipped = fileText(std::string(LIMBIC_SOURCE_DIR) + "/control/config/" + file);
+    ASSERT_FALSE(shipped.empty()) << file;
+    EXPECT_EQ(shipped, fileText(std::string(LIMBIC_SOURCE_DIR) + "/results/tune/" + file)) << file;
   }
 }
 
