@@ -7,6 +7,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include "planning/free_balls.h"
+
 namespace limbic {
 namespace {
 
@@ -40,6 +42,10 @@ constexpr float kUnknownRadius = -1.0f;
 constexpr float kBlockedRadius = -2.0f;
 /// Outside the sensed region nothing is known: the node is assumed free, with no ball.
 constexpr float kAssumedFreeRadius = -3.0f;
+/// Clearance a free-ball certificate must leave, and a node must have to be free: more than
+/// the rounding of a ball kept in a float and than segmentFree's own sweep margin, so that
+/// what the search certifies the checker's validation passes too.
+constexpr double kCertificateSpare_m = 1e-4;
 
 /// A node's key: its three finest-lattice coordinates, 21 bits each.
 std::uint64_t keyOf(const Eigen::Vector3i& c) {
@@ -74,7 +80,11 @@ struct OpenEntry {
 class LatticeSearch {
  public:
   LatticeSearch(const NavigationGrid& grid, const QueryScope& scope, const SensedRegion* sensed)
-      : grid_(grid), checker_(grid.checker_), scope_(scope), sensed_(sensed) {
+      : grid_(grid),
+        checker_(grid.checker_),
+        scope_(scope),
+        sensed_(sensed),
+        rounding_m_(obstacleRounding(grid.checker_.body())) {
     max_level_ = 0;
     while ((2 << max_level_) <= std::max(1, grid.options_.max_step_cells)) ++max_level_;
     ball_scope_ = scope;
@@ -194,7 +204,10 @@ class LatticeSearch {
     }
   }
 
-  /// Decides a node with one clearance query, kept as the node's free ball.
+  /// Decides a node with one clearance query, kept as the node's free ball. A node the body
+  /// only touches (lattice centres land exactly on inflated faces in axis-aligned worlds) is
+  /// blocked: segmentFree's margin refuses every move into it, and each of its neighbours
+  /// would try one, each a capsule sweep, before the search gave up on it.
   bool nodeFree(std::uint64_t key, const Cell& c) {
     float& radius = nodes_[key].free_radius_m;
     if (radius != kUnknownRadius) return radius != kBlockedRadius;
@@ -206,13 +219,13 @@ class LatticeSearch {
     ++result_.collision_checks;
     const ClearanceResult clearance = checker_.clearance(p, ball_scope_);
     const double radius_m = clearance.found ? clearance.distance_m : ball_scope_.max_range_m;
-    const bool free = radius_m > 0.0 && checker_.world().bounds().contains(p);
+    const bool free = radius_m > kCertificateSpare_m && checker_.world().bounds().contains(p);
     radius = free ? static_cast<float>(radius_m) : kBlockedRadius;
     return free;
   }
 
-  /// A move between two free nodes: certified when either end's free ball holds the other end
-  /// (the segment then lies in that ball) or the two balls together cover the segment; checked
+  /// A move between two free nodes: certified by the free balls of its ends
+  /// (planning/free_balls.h: for a sphere body they hold more than their radii's sum), checked
   /// with the geometry service otherwise.
   bool moveFree(std::uint64_t from, std::uint64_t to) {
     const float ra = nodes_[from].free_radius_m;
@@ -220,8 +233,16 @@ class LatticeSearch {
     if (ra == kAssumedFreeRadius || rb == kAssumedFreeRadius) return true;  // optimistic
     const Eigen::Vector3d pa = grid_.centre(cellOfKey(from));
     const Eigen::Vector3d pb = grid_.centre(cellOfKey(to));
-    if (static_cast<double>(ra) + static_cast<double>(rb) > (pb - pa).norm()) return true;
+    if (certified(ra, rb, (pb - pa).norm())) return true;
     return segmentFree(pa, pb);
+  }
+
+  /// The free balls of clearances a and b at the ends of a straight move prove it free, with
+  /// room to spare for the float a node's ball is kept in and for segmentFree's own margin, so
+  /// that the certified route passes the checker's validation too.
+  bool certified(double clearance_a_m, double clearance_b_m, double length_m) const {
+    return sweptClearanceLowerBound(rounding_m_, clearance_a_m, clearance_b_m, length_m) >
+           kCertificateSpare_m;
   }
 
   bool joinsGoal(std::uint64_t node) {
@@ -276,6 +297,7 @@ class LatticeSearch {
   QueryScope scope_;
   QueryScope ball_scope_;
   const SensedRegion* sensed_;
+  double rounding_m_;  ///< of the body's grown obstacles, for the free-ball certificates
   int max_level_ = 0;
   std::optional<Cell> goal_cell_;
   Eigen::Vector3d goal_ = Eigen::Vector3d::Zero();

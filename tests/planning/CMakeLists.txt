@@ -36,5 +36,6 @@ limbic_expect_exit(plan_sealed_no_path 3 plan ${PROJECT_SOURCE_DIR}/worlds/seale
 limbic_add_test(test_navigation_grid SOURCES test_navigation_grid.cpp LIBS limbic::planning)
 limbic_add_test(test_path_shortcut SOURCES test_path_shortcut.cpp LIBS limbic::planning)
 limbic_add_test(test_path_clearance SOURCES test_path_clearance.cpp LIBS limbic::planning)
+limbic_add_test(test_free_balls SOURCES test_free_balls.cpp LIBS limbic::planning)
 limbic_add_test(test_route_follower SOURCES test_route_follower.cpp LIBS limbic::planning)
 limbic_add_test(test_flock_obstacles SOURCES test_flock_obstacles.cpp LIBS limbic::planning)
