@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "planning/free_balls.h"
 #include "planning/path_shortcut.h"
 
 namespace limbic {
@@ -19,10 +20,9 @@ constexpr int kPushSweeps = 8;
 constexpr int kStepHalvings = 3;
 /// Two clearances of one segment this close are taken as equal (FCL's GJK distance noise).
 constexpr double kTieTolerance_m = 1e-4;
-/// The walk that certifies a segment clear of a cap with point clearances gives up after this
-/// many queries, or where a step would be shorter than this; the capsule distance decides then.
+/// The certificate of a segment's clearance from point clearances gives up after this many
+/// queries; the capsule distance decides then.
 constexpr int kCertificateQueries = 24;
-constexpr double kMinCertifiedStep_m = 0.02;
 
 /// How much more than clearance_m the ends of a straight segment of length L need so that no
 /// point between them comes nearer, for a sphere body of radius r: the segment is nearest to
@@ -32,6 +32,60 @@ double chordAllowance(double radius_m, double clearance_m, double length_m) {
   const double reach_m = radius_m + clearance_m;
   return std::sqrt(reach_m * reach_m + 0.25 * length_m * length_m) - reach_m;
 }
+
+/// What point clearances alone say of a segment's clearance against a cap: at least the cap,
+/// below it (a point of the segment is nearer), or nothing within the query budget.
+enum class Certificate { kClear, kBelow, kUndecided };
+
+/// Certifies segments against a cap with point clearances, each counted as a collision check.
+/// The free balls of two points prove the straight piece between them (planning/free_balls.h);
+/// a piece they do not prove is split at its midpoint, whose clearance also refutes the cap
+/// outright when it is below it. In a corridor the balls prove pieces several times longer
+/// than the 1-Lipschitz bound of point clearance would, and a capsule distance costs tens of
+/// point queries.
+class SegmentCertifier {
+ public:
+  SegmentCertifier(const CollisionChecker& checker, const QueryScope& scope,
+                   std::uint64_t& checks)
+      : checker_(checker),
+        scope_(scope),
+        checks_(checks),
+        rounding_m_(obstacleRounding(checker.body())) {}
+
+  Certificate certify(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double cap_m) {
+    budget_ = kCertificateQueries;
+    const double at_a_m = clearance(a);
+    if (at_a_m < cap_m) return Certificate::kBelow;
+    const double at_b_m = clearance(b);
+    if (at_b_m < cap_m) return Certificate::kBelow;
+    return split(a, at_a_m, b, at_b_m, cap_m);
+  }
+
+ private:
+  double clearance(const Eigen::Vector3d& p) {
+    ++checks_;
+    return checker_.clearance(p, scope_).distance_m;
+  }
+
+  Certificate split(const Eigen::Vector3d& a, double at_a_m, const Eigen::Vector3d& b,
+                    double at_b_m, double cap_m) {
+    // The bound must also clear FCL's noise, so that what it certifies segmentFree passes.
+    const double bound_m = sweptClearanceLowerBound(rounding_m_, at_a_m, at_b_m, (b - a).norm());
+    if (bound_m >= std::max(cap_m, kTieTolerance_m)) return Certificate::kClear;
+    if (--budget_ < 0) return Certificate::kUndecided;
+    const Eigen::Vector3d mid = 0.5 * (a + b);
+    const double at_mid_m = clearance(mid);
+    if (at_mid_m < cap_m) return Certificate::kBelow;
+    const Certificate first = split(a, at_a_m, mid, at_mid_m, cap_m);
+    return first == Certificate::kClear ? split(mid, at_mid_m, b, at_b_m, cap_m) : first;
+  }
+
+  const CollisionChecker& checker_;
+  const QueryScope& scope_;
+  std::uint64_t& checks_;
+  double rounding_m_;
+  int budget_ = 0;
+};
 
 }  // namespace
 
@@ -46,44 +100,50 @@ ClearanceStats improveClearance(const CollisionChecker& checker, Path& path, dou
     ++stats.collision_checks;
     return checker.segmentClearance(a, b, scope);
   };
-  // min(cap, segmentClearance(a, b)). The capsule distance costs tens of point clearances, and
-  // most segments here are clear of the cap: point clearance is 1-Lipschitz along a segment,
-  // so a point cap + s clear certifies the next s of it, and a few point queries walk a clear
-  // segment end to end. Only a segment they cannot certify is measured whole.
+  // min(cap, segmentClearance(a, b)), and whether a segment is at least `needed_m` clear: most
+  // segments here are certified or refused by point clearances; only the rest are measured
+  // whole.
+  SegmentCertifier certifier(checker, scope, stats.collision_checks);
   const auto cappedSegmentClearance = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           double cap_m) {
-    const double length_m = (b - a).norm();
-    double s_m = 0.0;
-    for (int query = 0; query < kCertificateQueries; ++query) {
-      ++stats.collision_checks;
-      const double f = length_m > 0.0 ? s_m / length_m : 0.0;
-      const double ahead_m = checker.clearance(a + f * (b - a), scope).distance_m - cap_m;
-      if (ahead_m < kMinCertifiedStep_m) break;
-      s_m += ahead_m;
-      if (s_m >= length_m) return cap_m;
-    }
+    if (certifier.certify(a, b, cap_m) == Certificate::kClear) return cap_m;
     return std::min(cap_m, segmentClearance(a, b));
   };
-  // Per segment; a single waypoint is its own (zero-length) segment, as validatePath sees it.
-  const auto segmentClearances = [&](const Path& p) {
+  const auto clearAtLeast = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                double needed_m) {
+    const Certificate certificate = certifier.certify(a, b, needed_m);
+    if (certificate != Certificate::kUndecided) return certificate == Certificate::kClear;
+    return segmentClearance(a, b) >= needed_m;
+  };
+  // Per segment, min(cap, its clearance) (exact for an infinite cap); a single waypoint is its
+  // own (zero-length) segment, as validatePath sees it.
+  const auto segmentClearances = [&](const Path& p, double cap_m) {
+    const auto measure = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return std::isfinite(cap_m) ? cappedSegmentClearance(a, b, cap_m) : segmentClearance(a, b);
+    };
     std::vector<double> out;
-    if (p.size() == 1) out.push_back(segmentClearance(p[0], p[0]));
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) out.push_back(segmentClearance(p[i], p[i + 1]));
+    if (p.size() == 1) out.push_back(measure(p[0], p[0]));
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) out.push_back(measure(p[i], p[i + 1]));
     return out;
   };
+  constexpr double kExact = std::numeric_limits<double>::infinity();
   const auto lowest = [](const std::vector<double>& values) {
     return values.empty() ? std::numeric_limits<double>::infinity()
                           : *std::min_element(values.begin(), values.end());
   };
 
-  const std::vector<double> input_clearance_m = segmentClearances(path);
+  // Of the input the pass needs only what lies below the margin (its floors, and whether it is
+  // valid): a path of many short segments, as BEL's, is mostly certified by its waypoints'
+  // balls. At clearance_m == 0 the shortcut alone runs, and the input is measured exactly.
+  const std::vector<double> input_clearance_m =
+      segmentClearances(path, clearance_m > 0.0 ? clearance_m : kExact);
   stats.min_clearance_before_m = lowest(input_clearance_m);
   stats.min_clearance_after_m = stats.min_clearance_before_m;
   // segmentClearance > 0 exactly when segmentFree, so this is validatePath's verdict.
   if (path.size() < 2 || stats.min_clearance_before_m <= 0.0) return stats;
   if (clearance_m == 0.0) {
     stats.collision_checks += shortcutPath(checker, path, scope);
-    stats.min_clearance_after_m = lowest(segmentClearances(path));
+    stats.min_clearance_after_m = lowest(segmentClearances(path, kExact));
     return stats;
   }
 
@@ -174,15 +234,15 @@ ClearanceStats improveClearance(const CollisionChecker& checker, Path& path, dou
             *std::min_element(floor_m.begin() + from, floor_m.begin() + to);
         ++stats.collision_checks;
         if (!checker.segmentFree(dense[from], dense[to], scope)) return false;
-        return cappedSegmentClearance(dense[from], dense[to], needed_m) >= needed_m;
+        return clearAtLeast(dense[from], dense[to], needed_m);
       });
   Path result;
   result.reserve(kept.size());
   for (const std::size_t i : kept) result.push_back(dense[i]);
 
-  // Every segment kept was measured free above; measuring the result again is the
-  // certificate (and the statistic). Should FCL ever disagree, the input stands.
-  const double after_m = lowest(segmentClearances(result));
+  // Every segment kept was measured free above; measuring the result again, up to the margin,
+  // is the certificate (and the statistic). Should FCL ever disagree, the input stands.
+  const double after_m = lowest(segmentClearances(result, clearance_m));
   if (after_m <= 0.0) {
     stats.waypoints_moved = 0;
     return stats;

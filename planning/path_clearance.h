@@ -19,8 +19,10 @@ inline constexpr double kFlightClearance_m = 0.1;
 /// What improveClearance did. A path's clearance here is the minimum of
 /// CollisionChecker::segmentClearance over its segments (the swept body, not samples).
 struct ClearanceStats {
-  double min_clearance_before_m = 0.0;  ///< <= 0: the input was not valid and was left alone
-  double min_clearance_after_m = 0.0;
+  /// min(clearance_m, the input's clearance) (exact at clearance_m == 0); <= 0: the input was
+  /// not valid and was left alone.
+  double min_clearance_before_m = 0.0;
+  double min_clearance_after_m = 0.0;  ///< min(clearance_m, the result's clearance), likewise
   std::size_t waypoints_moved = 0;  ///< accepted pushes of (densified) waypoints
   /// Point, segment and distance queries of the pass, as planners count collision checks.
   std::uint64_t collision_checks = 0;
