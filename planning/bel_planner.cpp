@@ -264,8 +264,15 @@ class OfflineSearch {
 
   PlanResult finishPath() {
     if (path_.back() != problem_.goal) path_.push_back(problem_.goal);
-    if (options_.shortcut)  // at clearance 0 the pass is exactly the exact-body shortcut
-      checks_ += improveClearance(checker_, path_, options_.clearance_m).collision_checks;
+    if (options_.shortcut) {
+      // The exact-body shortcut first, on cheap segment checks, then the clearance pass (which
+      // at clearance 0 would be that shortcut again): the pass then pushes and measures a few
+      // long segments, as after OMPL's simplifier, not every short BEL step, whose clearances
+      // cost it far more than the shortcut does.
+      checks_ += shortcutPath(checker_, path_);
+      if (options_.clearance_m > 0.0)
+        checks_ += improveClearance(checker_, path_, options_.clearance_m).collision_checks;
+    }
     // Never report a path that fails the geometry service's check as a success.
     checks_ += path_.size() - 1;  // one per segment
     const bool valid = !checker_.validatePath(path_);

@@ -59,10 +59,11 @@ struct BelPlannerOptions {
   /// Iteration budget; 0, the default, is none: the time limit or the stop condition ends it.
   std::size_t max_iterations = 0;
   /// Post-process the waypoints: drop those a checked straight segment can skip (and, with a
-  /// clearance > 0, move the path away from obstacles first).
+  /// clearance > 0, then move the path away from obstacles and shortcut it again keeping the
+  /// margin).
   bool shortcut = true;
   /// Margin the returned path keeps from obstacles wherever free space allows (improveClearance
-  /// replaces the plain shortcut when > 0); 0 gives the exact-body shortcut alone.
+  /// follows the plain shortcut when > 0); 0 gives the exact-body shortcut alone.
   double clearance_m = kFlightClearance_m;
   /// Ablation switches: `learning` off makes u_BEL the emotional signal ES itself (no
   /// amygdala/orbitofrontal weights); `guide` off leaves Υ(EI) pointing straight at the goal and
