@@ -115,13 +115,17 @@ TEST(Compare, QuartilesInterpolateBetweenOrderStatistics) {
   EXPECT_TRUE(std::isnan(quartiles({}).median));
 }
 
+/// The RRT* budget of timeToBelLengthStudy: enough that, with these seeds, some run gets as
+/// short as BEL's bug-trap path (3000 were, until BEL's path got 0.1 m shorter).
+constexpr std::uint64_t kRrtStarIterations = 6000;
+
 /// BEL as the reference of an RRT* under an iteration budget (so its runs are fixed by their
 /// seeds) and of RRTConnect + simplification, on bugtrap and the unsolvable sealed box.
 CompareConfig timeToBelLengthStudy() {
   CompareConfig config;
   config.world_files = {worldPath("bugtrap"), worldPath("sealed")};
   config.planners = {"bel", "rrtconnect+simplify", "rrtstar"};
-  config.planner_params["rrtstar"] = {{kIterationLimitParam, "3000"}};
+  config.planner_params["rrtstar"] = {{kIterationLimitParam, std::to_string(kRrtStarIterations)}};
   config.runs = 3;
   config.time_limit_s = 30.0;
   config.planner_time_limits_s["rrtconnect+simplify"] = 1.0;  // it cannot escape sealed
@@ -175,7 +179,7 @@ TEST(Compare, TimeToReferenceLengthUsesTheReferencesMedianPerQuery) {
       ++reached;
       EXPECT_EQ(*run.time_to_reference_s, run.result.stats.planning_time_s);
       // Reaching the threshold ends an RRT* solve before its iteration budget.
-      if (planner == "rrtstar") EXPECT_LT(run.result.stats.iterations, 3000u) << r;
+      if (planner == "rrtstar") EXPECT_LT(run.result.stats.iterations, kRrtStarIterations) << r;
     }
     const CaseSummary& summary = results.summaries[index];
     EXPECT_EQ(summary.reached_reference, reached) << planner;
