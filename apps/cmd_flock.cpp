@@ -1,7 +1,7 @@
 // `limbic flock --scenario ...`: the seed's flocking scenarios (chapters 3-5), or a flock across
 // a mesh world, with several controllers side by side on identical initial conditions. Writes
-// per scenario summary.json and per controller timeseries.csv, snapshots.csv, velocities.csv,
-// and with --html one 3-D page of every controller's flock.
+// per scenario summary.json and per controller timeseries.csv and snapshots.csv, with
+// --velocities velocities.csv, and with --html one 3-D page of every controller's flock.
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -40,6 +40,8 @@ struct FlockOptions {
   std::string config_file;
   std::string agent_model = "point";
   int agents = 0;           ///< 0: the scenario's
+  int threads = 1;          ///< of each run's per-agent loops
+  bool velocities = false;  ///< write velocities.csv (every agent at every sample)
   double duration_s = 0.0;  ///< 0: the scenario's
   double tau_s = 0.0;       ///< 0: the config's (delay scenario)
   std::uint64_t seed = 1;
@@ -78,6 +80,14 @@ void requireWholeSteps(double value_s, double dt_s, double max_s, const char* fl
 constexpr int kMaxAgents = 1'000'000;
 constexpr double kMaxDuration_s = 3600.0;
 constexpr double kMaxDelay_s = 10.0;
+constexpr int kMaxThreads = 256;
+
+void requireThreads(int threads) {
+  if (threads < 1 || threads > kMaxThreads) {
+    throw std::invalid_argument("--threads: must be an integer in [1, " + std::to_string(kMaxThreads) + "], got " +
+                                std::to_string(threads));
+  }
+}
 
 /// The world scenario: the flock gathers around the query's start and the γ-agent leads it
 /// straight to the goal at the configured speed.
@@ -259,10 +269,15 @@ Scene flockScene(const FlockOptions& options, const FlockScenario& scenario, std
 }
 
 int runFlock(const FlockOptions& options) {
-  const FlockConfig config = options.config_file.empty() ? FlockConfig::shipped() : FlockConfig::load(options.config_file);
+  const FlockConfig loaded = options.config_file.empty() ? FlockConfig::shipped() : FlockConfig::load(options.config_file);
   if (options.agent_model != "point" && options.agent_model != "quadrotor") {
     throw std::invalid_argument("--agent-model: unknown model '" + options.agent_model + "' (known: point|quadrotor)");
   }
+  const bool quadrotors = options.agent_model == "quadrotor";
+  // Quadrotor agents fly the law at gains their attitude loop can follow (the config's header).
+  const double gain_scale = quadrotors ? loaded.quadrotorGainScale() : 1.0;
+  const FlockConfig config = quadrotors ? loaded.withGainScale(gain_scale) : loaded;
+  requireThreads(options.threads);
   const FlockScenario scenario = requestedScenario(options, config);
   const std::vector<std::string> names =
       options.controllers.empty() ? defaultFlockControllers(scenario.name) : distinctNames(options.controllers, "--controller");
@@ -274,7 +289,6 @@ int runFlock(const FlockOptions& options) {
   if (options.html_given) prepareHtmlFile(options.html_file, "--html");
   // --agent-model quadrotor: the OS4 model under the default PID cascade, one per agent, its
   // controller at the flock's rate.
-  const bool quadrotors = options.agent_model == "quadrotor";
   const QuadrotorParams os4 = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
   const std::unique_ptr<Controller> agent_controller = makeController(defaultControllerGains("pid"), os4);
   SimulationConfig agent_config;
@@ -298,6 +312,7 @@ int runFlock(const FlockOptions& options) {
                             {"collision_distance_m", scenario.collision_distance_m},
                             {"config", config.source},
                             {"agent_model", options.agent_model},
+                            {"gain_scale", gain_scale},
                             {"runs", nlohmann::json::array()}};
   if (const auto* spheres = dynamic_cast<const SphereObstacles*>(scenario.obstacles.get())) {
     nlohmann::json list = nlohmann::json::array();
@@ -308,19 +323,23 @@ int runFlock(const FlockOptions& options) {
   }
   int exit_code = kExitOk;
   std::vector<SceneFlock> flocks;
+  FlockRunOptions run_options;
+  run_options.threads = options.threads;
+  run_options.record_agent_states = options.velocities || options.html_given;  // their only consumers
   for (const auto& controller : controllers) {
     const auto start = std::chrono::steady_clock::now();
     const FlockRunResult result =
         simulateFlock(scenario, *controller,
                       quadrotors ? makeQuadrotorAgents(initialFlock(scenario), scenario.params.dimension, os4,
                                                        *agent_controller, agent_config)
-                                 : AgentPlant());
+                                 : AgentPlant(),
+                      run_options);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const fs::path run_dir = dir / controller->name();
     fs::create_directories(run_dir);
     writeTimeseries(result, run_dir / "timeseries.csv");
     writeSnapshots(result, run_dir / "snapshots.csv");
-    writeVelocities(result, run_dir / "velocities.csv");
+    if (options.velocities) writeVelocities(result, run_dir / "velocities.csv");
     summary["runs"].push_back(runJson(result, wall_s));
     if (options.html_given) flocks.push_back(flockSceneFlock(result, scenario));
     const std::string failed = failedMetric(result);
@@ -354,6 +373,11 @@ void addFlockCommand(CLI::App& root, int& exit_code) {
   flock->add_option("--config", options->config_file, "Flocking YAML (default: control/config/flocking.yaml)")
       ->check(nonEmpty());
   flock->add_option("--agents", options->agents, "Number of agents (default: the scenario's)");
+  flock->add_option("--threads", options->threads,
+                    "Threads of each run's per-agent loops, 1-256 (results are identical for any count)")
+      ->capture_default_str();
+  flock->add_flag("--velocities", options->velocities,
+                  "Also write velocities.csv: every agent's velocity at every sample (the per-axis plots)");
   flock->add_option("--duration", options->duration_s, "Simulated time, s (default: the scenario's)");
   flock->add_option("--tau", options->tau_s, "Network delay of the delay scenario, s (default: the config's)");
   flock->add_option("--agent-model", options->agent_model, "point (double integrator, eq. 3.1) | quadrotor (the chapter-2 model under the PID cascade)")->capture_default_str();

@@ -18,9 +18,10 @@ add_library(limbic_control
   flock_simulation.cpp
   flock_scenarios.cpp
   flock_quadrotor.cpp
+  worker_pool.cpp
 )
 add_library(limbic::control ALIAS limbic_control)
-target_link_libraries(limbic_control PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(limbic_control PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 # The shipped parameter and gain files (os4_params.yaml, *_gains.yaml) are the defaults; they
 # are looked up at run time (data_dir.cpp), relative to the running executable.
 target_compile_definitions(limbic_control PRIVATE

@@ -8,7 +8,9 @@ namespace limbic {
 
 void OlfatiSaberFlocking::compute(const FlockObservation& observation, std::vector<Eigen::Vector3d>& u) {
   const FlockTerms& terms = *observation.terms;
-  for (std::size_t i = 0; i < u.size(); ++i) u[i] = scale_ * (terms.alpha[i] + terms.beta[i] + terms.gamma[i]);
+  forEachChunk(observation.workers, static_cast<int>(u.size()), kMinAgentsPerThread, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) u[i] = scale_ * (terms.alpha[i] + terms.beta[i] + terms.gamma[i]);  // 3.6
+  });
 }
 
 BelFlockingGains BelFlockingGains::fromYaml(const YAML::Node& node, const std::string& family,
@@ -60,11 +62,17 @@ double BelFlocking::obstacleEsGain(int beta_count, double nearest_m) const {
 }
 
 void BelFlocking::compute(const FlockObservation& observation, std::vector<Eigen::Vector3d>& u) {
-  const FlockTerms& terms = *observation.terms;
   const bool context = gains_.si_context > 0.0 || gains_.es_context > 0.0;
-  for (std::size_t i = 0; i < u.size(); ++i) {
+  forEachChunk(observation.workers, static_cast<int>(u.size()), kMinAgentsPerThread,
+               [&](int begin, int end, int) { computeAgents(begin, end, context, observation, u); });
+}
+
+void BelFlocking::computeAgents(int begin, int end, bool context, const FlockObservation& observation,
+                                std::vector<Eigen::Vector3d>& u) {
+  const FlockTerms& terms = *observation.terms;
+  for (int i = begin; i < end; ++i) {
     const Eigen::Vector3d upsilon =
-        context ? velocityContext(static_cast<int>(i), observation, params_, sigma_) : Eigen::Vector3d::Zero();
+        context ? velocityContext(i, observation, params_, sigma_) : Eigen::Vector3d::Zero();
     const Eigen::Vector3d si = gains_.si_alpha * terms.alpha[i] + gains_.si_beta * terms.beta[i] +
                                gains_.si_gamma * terms.gamma[i] + gains_.si_context * upsilon;
     Eigen::Vector3d es;

@@ -39,6 +39,7 @@
 
 #include "control/bel_unit.h"
 #include "control/flocking.h"
+#include "control/worker_pool.h"
 
 namespace limbic {
 
@@ -52,6 +53,9 @@ struct FlockObservation {
   const NeighborLists* neighbors = nullptr;              ///< neighbour lists of q_seen
   const FlockTerms* terms = nullptr;
   VirtualLeader leader;  ///< the γ-agent now
+  /// Threads for the per-agent loop (null: the calling thread). Each agent's output may depend
+  /// only on the observation and that agent's own controller state.
+  WorkerPool* workers = nullptr;
 };
 
 class FlockController {
@@ -113,6 +117,10 @@ class BelFlocking final : public FlockController {
   BelFlockingGains gains_;
   FlockParams params_;
   SigmaConstants sigma_;
+  /// The outputs of agents [begin, end): one chunk of `compute`.
+  void computeAgents(int begin, int end, bool context, const FlockObservation& observation,
+                     std::vector<Eigen::Vector3d>& u);
+
   std::vector<BelUnit<1>> units_;  ///< agent i, axis k at 3i + k
 };
 

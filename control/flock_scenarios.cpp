@@ -15,7 +15,8 @@ namespace yf = yaml_fields;
 const std::vector<std::string> kTopKeys = {
     "lattice_2d_m", "lattice_3d_m", "range_factor", "obstacle_spacing_factor", "obstacle_range_factor",
     "epsilon", "a", "b", "h_alpha", "h_beta", "c1_alpha", "c1_beta", "c1_gamma", "dt_s",
-    "collision_distance_m", "leader_speed_mps", "init_spacing_factor", "resilient", "delay", "controllers"};
+    "collision_distance_m", "leader_speed_mps", "init_spacing_factor", "quadrotor_gain_scale", "resilient", "delay",
+    "controllers"};
 
 constexpr double kFirstObstacleX = 100.0;  ///< first column of both OBS matrices
 constexpr double kAmongObstaclesS = 20.0;  ///< fig. 3.11's time
@@ -92,7 +93,24 @@ FlockConfig FlockConfig::load(const std::string& path) {
                        path + ": resilient");
   yf::requireKnownKeys(yf::section(config.root, "delay", path), {"tau_s"}, path + ": delay");
   yf::positive(config.root["delay"], "tau_s", path + ": delay");
+  config.quadrotorGainScale();
   return config;
+}
+
+double FlockConfig::quadrotorGainScale() const { return yf::inRange(root, "quadrotor_gain_scale", source, 1e-6, 1.0); }
+
+FlockConfig FlockConfig::withGainScale(double scale) const {
+  if (!(scale > 0.0) || !std::isfinite(scale)) throw std::invalid_argument(source + ": gain scale must be positive");
+  FlockConfig scaled{YAML::Clone(root), source};
+  for (const char* key : {"c1_alpha", "c1_beta", "c1_gamma"}) scaled.root[key] = scale * yf::positive(root, key, source);
+  // SI (3.19, 4.16, 5.15) is linear in the terms, so SI² scales with scale² and the rates with its inverse.
+  for (const auto& entry : scaled.root["controllers"]) {
+    YAML::Node controller = entry.second;
+    for (const char* key : {"kv", "kw"}) {
+      if (controller[key]) controller[key] = controller[key].as<double>() / (scale * scale);
+    }
+  }
+  return scaled;
 }
 
 FlockConfig FlockConfig::shipped() { return load(yf::defaultConfigPath("flocking.yaml")); }

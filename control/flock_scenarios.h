@@ -30,6 +30,12 @@ struct FlockConfig {
 
   FlockParams params(int dimension) const;
   const YAML::Node controllers() const { return root["controllers"]; }
+
+  /// `quadrotor_gain_scale`: the factor on the c1 gains for quadrotor agents (the header says why).
+  double quadrotorGainScale() const;
+  /// A copy whose c1 gains are `scale` times these (c2 = 2√c1 follows) and whose BEL learning
+  /// rates are these over scale², so K·SI² of Theorem 3 is unchanged. `scale` must be positive.
+  FlockConfig withGainScale(double scale) const;
 };
 
 std::vector<std::string> flockScenarioNames();

@@ -148,22 +148,26 @@ void computeFlockTerms(const FlockScenario& s, const std::vector<Eigen::Vector3d
   const int n = static_cast<int>(q.size());
   const SigmaConstants sigma(s.params);
   if (b.search == FlockStepBuffers::Search::kGrid) {
-    b.grid.build(q_seen, s.params.r_m, s.params.dimension, b.lists);
+    b.grid.build(q_seen, s.params.r_m, s.params.dimension, b.lists, &b.workers);
   } else {
     bruteForceNeighbors(q_seen, s.params.r_m, s.params.dimension, b.lists);
   }
   if (static_cast<int>(b.terms.alpha.size()) != n) b.terms.resize(n);
-  for (int i = 0; i < n; ++i) {
-    b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma);
-    b.betas.clear();
-    if (s.obstacles) s.obstacles->betaAgents(q[i], p[i], s.params.r_obstacle_m, b.betas);
-    b.terms.beta[i] = betaTerm(q[i], p[i], b.betas, s.params, sigma);
-    b.terms.beta_count[i] = static_cast<int>(b.betas.size());
-    double nearest = kInf;
-    for (const BetaAgent& beta : b.betas) nearest = std::min(nearest, (beta.position - q[i]).norm());
-    b.terms.beta_nearest_m[i] = b.betas.empty() ? 0.0 : nearest;
-    b.terms.gamma[i] = gammaTerm(q[i], p[i], leader, s.params);
-  }
+  // Each agent's terms depend only on the states: the chunks write disjoint entries.
+  b.workers.run(n, kMinAgentsPerThread, [&](int begin, int end, int worker) {
+    std::vector<BetaAgent>& betas = b.betas[static_cast<std::size_t>(worker)];
+    for (int i = begin; i < end; ++i) {
+      b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma);  // 3.7 / 5.5
+      betas.clear();
+      if (s.obstacles) s.obstacles->betaAgents(q[i], p[i], s.params.r_obstacle_m, betas);
+      b.terms.beta[i] = betaTerm(q[i], p[i], betas, s.params, sigma);  // 3.8
+      b.terms.beta_count[i] = static_cast<int>(betas.size());
+      double nearest = kInf;
+      for (const BetaAgent& beta : betas) nearest = std::min(nearest, (beta.position - q[i]).norm());
+      b.terms.beta_nearest_m[i] = betas.empty() ? 0.0 : nearest;
+      b.terms.gamma[i] = gammaTerm(q[i], p[i], leader, s.params);  // 3.9
+    }
+  });
 }
 
 void FlockScenario::validate(const std::string& where) const {
@@ -228,7 +232,8 @@ int connectedComponents(const NeighborLists& neighbors) {
   return components;
 }
 
-FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller, const AgentPlant& plant) {
+FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller, const AgentPlant& plant,
+                             const FlockRunOptions& options) {
   const int n = s.agents;
   const int dim = s.params.dimension;
   FlockRunResult result;
@@ -245,7 +250,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
   for (int i = 0; i < n && delay_steps > 0; ++i) links.emplace_back(delay_steps, AgentState{q[i], p[i]});
   std::vector<Eigen::Vector3d> q_delayed(n), p_delayed(n);
 
-  FlockStepBuffers step_buffers;
+  FlockStepBuffers step_buffers(options.threads);
   const NeighborLists& seen_lists = step_buffers.lists;
   NeighborGrid true_grid;
   NeighborLists true_lists;
@@ -285,6 +290,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
     observation.neighbors = &seen_lists;
     observation.terms = &step_buffers.terms;
     observation.leader = leader;
+    observation.workers = &step_buffers.workers;
     controller.compute(observation, u);
     for (Eigen::Vector3d& ui : u) ui = planar(ui, dim);
     accumulate(result.control, sum, sum_squares, u, dim);
@@ -292,7 +298,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
     if (step % sample_every == 0 || step == steps) {
       const NeighborLists* lists = &seen_lists;
       if (delay_steps > 0) {
-        true_grid.build(q, s.params.r_m, dim, true_lists);
+        true_grid.build(q, s.params.r_m, dim, true_lists, &step_buffers.workers);
         lists = &true_lists;
       }
       FlockSample m = sampleMetrics(t, q, p, u, *lists, s, leader);
@@ -308,8 +314,10 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
         connected_since_s = t;
       }
       result.samples.push_back(m);
-      result.velocities.push_back(p);
-      result.positions.push_back(q);
+      if (options.record_agent_states) {
+        result.velocities.push_back(p);
+        result.positions.push_back(q);
+      }
     }
     while (next_snapshot < snapshot_times.size() && t + 0.5 * s.dt_s >= snapshot_times[next_snapshot]) {
       result.snapshots.push_back({t, q, p});

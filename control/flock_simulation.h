@@ -17,6 +17,7 @@
 #include "control/flock_controllers.h"
 #include "control/flocking.h"
 #include "control/neighbor_grid.h"
+#include "control/worker_pool.h"
 
 namespace limbic {
 
@@ -72,13 +73,22 @@ struct FlockSnapshot {
   std::vector<Eigen::Vector3d> q, p;
 };
 
+/// How a run is carried out and what it keeps. Neither setting changes the simulated flock.
+struct FlockRunOptions {
+  int threads = 1;  ///< threads of the per-agent loops; the run is bit-identical for any count
+  /// Keep every agent's position and velocity at every sample (FlockRunResult::positions and
+  /// velocities): memory of agents × samples, for the consumers that draw them.
+  bool record_agent_states = false;
+};
+
 struct FlockRunResult {
   std::string scenario, controller;
   std::vector<FlockSample> samples;
   std::vector<FlockSnapshot> snapshots;  ///< the requested times and the end
-  /// Velocities of every agent at every sample (for the per-axis velocity plots).
+  /// Velocities of every agent at every sample (the per-axis velocity plots); empty unless
+  /// FlockRunOptions::record_agent_states.
   std::vector<std::vector<Eigen::Vector3d>> velocities;
-  std::vector<std::vector<Eigen::Vector3d>> positions;  ///< of every agent at every sample (3-D page)
+  std::vector<std::vector<Eigen::Vector3d>> positions;  ///< likewise, positions (the 3-D page)
   ControlSignalStats control;
   bool diverged = false;
   double diverged_at_s = 0.0;     ///< when `diverged`
@@ -98,13 +108,16 @@ using AgentPlant = std::function<void(double t_s, double dt_s, std::vector<Eigen
                                       std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& accel)>;
 
 /// Scratch of one flock step, made once per run so that a step does not allocate once the
-/// buffers have grown.
+/// buffers have grown, and the threads its per-agent loops run on.
 struct FlockStepBuffers {
+  /// `threads` >= 1 (throws std::invalid_argument otherwise).
+  explicit FlockStepBuffers(int threads = 1) : workers(threads), betas(static_cast<std::size_t>(threads)) {}
   enum class Search { kGrid, kBruteForce } search = Search::kGrid;  ///< brute force: reference only
   NeighborGrid grid;
   NeighborLists lists;  ///< neighbours of the positions as seen
   FlockTerms terms;
-  std::vector<BetaAgent> betas;
+  WorkerPool workers;
+  std::vector<std::vector<BetaAgent>> betas;  ///< one scratch list per worker
 };
 
 /// The three terms of eq. 3.6 for every agent: u^α from the states as seen (q_seen, p_seen;
@@ -118,7 +131,7 @@ FlockSnapshot initialFlock(const FlockScenario& scenario);
 
 /// Runs `controller` (reset first) on `scenario`.
 FlockRunResult simulateFlock(const FlockScenario& scenario, FlockController& controller,
-                             const AgentPlant& plant = nullptr);
+                             const AgentPlant& plant = nullptr, const FlockRunOptions& options = {});
 
 /// Connected components of the graph given by neighbour lists (union-find).
 int connectedComponents(const NeighborLists& neighbors);

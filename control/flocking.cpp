@@ -8,8 +8,6 @@ namespace limbic {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 void requirePositive(double value, const std::string& where, const char* field) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw std::invalid_argument(where + ": " + field + " must be a positive number");
@@ -41,25 +39,6 @@ void FlockParams::validate(const std::string& where) const {
   requirePositive(c2_beta, where, "c2_beta");
   requirePositive(c1_gamma, where, "c1_gamma");
   requirePositive(c2_gamma, where, "c2_gamma");
-}
-
-double sigmaNormFromSquared(double norm_squared, double epsilon) {
-  return (std::sqrt(1.0 + epsilon * norm_squared) - 1.0) / epsilon;
-}
-
-double sigmaNorm(double norm, double epsilon) { return sigmaNormFromSquared(norm * norm, epsilon); }
-
-double sigma1(double z) { return z / std::sqrt(1.0 + z * z); }
-
-double bump(double z, double h) {
-  if (z < 0.0 || z > 1.0) return 0.0;
-  if (z < h) return 1.0;
-  return 0.5 * (1.0 + std::cos(kPi * (z - h) / (1.0 - h)));  // eq. 3.5
-}
-
-double phi(double z, double a, double b) {
-  const double c = std::abs(a - b) / std::sqrt(4.0 * a * b);
-  return 0.5 * ((a + b) * sigma1(z + c) + (a - b));
 }
 
 SigmaConstants::SigmaConstants(const FlockParams& params)

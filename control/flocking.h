@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -38,16 +39,28 @@ struct FlockParams {
 
 // --- scalar functions of section 3.2.1 ---
 
+// The scalar functions run once per neighbour pair and step, so they are inline.
+
 /// ‖z‖_σ = (√(1 + ε‖z‖²) − 1)/ε from ‖z‖².
-double sigmaNormFromSquared(double norm_squared, double epsilon);
+inline double sigmaNormFromSquared(double norm_squared, double epsilon) {
+  return (std::sqrt(1.0 + epsilon * norm_squared) - 1.0) / epsilon;
+}
 /// ‖z‖_σ of a Euclidean length.
-double sigmaNorm(double norm, double epsilon);
+inline double sigmaNorm(double norm, double epsilon) { return sigmaNormFromSquared(norm * norm, epsilon); }
 /// σ_1(z) = z/√(1 + z²).
-double sigma1(double z);
+inline double sigma1(double z) { return z / std::sqrt(1.0 + z * z); }
 /// The bump ρ_h of eq. 3.5.
-double bump(double z, double h);
+inline double bump(double z, double h) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (z < 0.0 || z > 1.0) return 0.0;
+  if (z < h) return 1.0;
+  return 0.5 * (1.0 + std::cos(kPi * (z - h) / (1.0 - h)));
+}
 /// φ(z) = ½[(a + b)σ_1(z + c) + (a − b)], c = |a − b|/√(4ab), so φ(0) = 0.
-double phi(double z, double a, double b);
+inline double phi(double z, double a, double b) {
+  const double c = std::abs(a - b) / std::sqrt(4.0 * a * b);
+  return 0.5 * ((a + b) * sigma1(z + c) + (a - b));
+}
 /// φ_α(z) = ρ_h(z/r_α) φ(z − d_α), z in σ-space.
 double phiAlpha(double z, const FlockParams& params);
 /// φ_β(z) = ρ_h(z/d_β)(σ_1(z − d_β) − 1), z in σ-space.

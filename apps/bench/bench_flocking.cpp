@@ -1,7 +1,7 @@
 // Speed of one Olfati-Saber flock step (neighbour search, all terms, integration) in 2-D, as
-// agent-steps per second, for n = 150 .. 100 000 with the uniform grid and, for n <= 10 000,
-// the brute-force O(n²) neighbour search in the same run. Figures only; correctness lives in
-// tests/control/.
+// agent-steps per second, for n = 150 .. 100 000 with the uniform grid on 1 and 2 threads and,
+// for n <= 10 000, the brute-force O(n²) neighbour search in the same run; and the grid rebuild
+// alone. Figures only; correctness lives in tests/control/.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,14 +14,20 @@ namespace {
 
 using namespace limbic;
 
-void BM_FlockStep(benchmark::State& state, FlockStepBuffers::Search search) {
+/// n agents at the density of a formed lattice, so a step sees the neighbour counts of a real flock.
+FlockScenario latticeDensity(int n) {
   FlockScenario s;
-  s.agents = static_cast<int>(state.range(0));
-  // Density of a formed lattice, so a step sees the neighbour counts of a real flock.
-  s.init_side_m = 0.8 * s.params.d_m * std::sqrt(static_cast<double>(s.agents));
+  s.agents = n;
+  s.init_side_m = 0.8 * s.params.d_m * std::sqrt(static_cast<double>(n));
   s.collision_distance_m = 0.0;
+  return s;
+}
+
+/// state.range(0) agents, state.range(1) threads.
+void BM_FlockStep(benchmark::State& state, FlockStepBuffers::Search search) {
+  const FlockScenario s = latticeDensity(static_cast<int>(state.range(0)));
   FlockSnapshot flock = initialFlock(s);
-  FlockStepBuffers buffers;
+  FlockStepBuffers buffers(static_cast<int>(state.range(1)));
   buffers.search = search;
   OlfatiSaberFlocking olfati("olfati", 1.0);
   std::vector<Eigen::Vector3d> u(s.agents);
@@ -31,6 +37,7 @@ void BM_FlockStep(benchmark::State& state, FlockStepBuffers::Search search) {
   observation.p_own = &flock.p;
   observation.neighbors = &buffers.lists;
   observation.terms = &buffers.terms;
+  observation.workers = &buffers.workers;
   computeFlockTerms(s, flock.q, flock.p, flock.q, flock.p, s.leader, buffers);  // buffers grown outside the timing
   for (auto _ : state) {
     computeFlockTerms(s, flock.q, flock.p, flock.q, flock.p, s.leader, buffers);
@@ -49,8 +56,31 @@ void BM_FlockStep(benchmark::State& state, FlockStepBuffers::Search search) {
 void BM_FlockStepGrid(benchmark::State& state) { BM_FlockStep(state, FlockStepBuffers::Search::kGrid); }
 void BM_FlockStepBruteForce(benchmark::State& state) { BM_FlockStep(state, FlockStepBuffers::Search::kBruteForce); }
 
-BENCHMARK(BM_FlockStepGrid)->Arg(150)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FlockStepBruteForce)->Arg(150)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+// Wall time is the measure for the threaded runs: CPU time counts only the calling thread.
+BENCHMARK(BM_FlockStepGrid)
+    ->ArgsProduct({{150, 1000, 10000, 100000}, {1, 2}})
+    ->ArgNames({"agents", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlockStepBruteForce)
+    ->ArgsProduct({{150, 1000, 10000}, {1}})
+    ->ArgNames({"agents", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+/// The neighbour grid's rebuild and queries alone, one thread (where the step's time goes).
+void BM_NeighborGrid(benchmark::State& state) {
+  const FlockScenario s = latticeDensity(static_cast<int>(state.range(0)));
+  const FlockSnapshot flock = initialFlock(s);
+  NeighborGrid grid;
+  NeighborLists lists;
+  grid.build(flock.q, s.params.r_m, 2, lists);
+  for (auto _ : state) {
+    grid.build(flock.q, s.params.r_m, 2, lists);
+    benchmark::DoNotOptimize(lists.index.data());
+  }
+}
+BENCHMARK(BM_NeighborGrid)->Arg(10000)->ArgNames({"agents"})->Unit(benchmark::kMillisecond);
 
 /// The whole `2d` scenario run (150 agents, 70 s, 7 000 steps with metrics) under Olfati-Saber.
 void BM_Scenario2d(benchmark::State& state) {
@@ -60,9 +90,11 @@ void BM_Scenario2d(benchmark::State& state) {
   s.init_side_m = 0.8 * s.params.d_m * std::sqrt(150.0);
   s.leader.velocity = Eigen::Vector3d(3, 0, 0);
   OlfatiSaberFlocking olfati("olfati", 1.0);
-  for (auto _ : state) benchmark::DoNotOptimize(simulateFlock(s, olfati).samples.size());
+  FlockRunOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(simulateFlock(s, olfati, nullptr, options).samples.size());
 }
-BENCHMARK(BM_Scenario2d)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Scenario2d)->Arg(1)->ArgNames({"threads"})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

@@ -97,7 +97,9 @@ def main():
     controllers = [run["controller"] for run in summary["runs"]]
     plot_snapshots(root, summary, controllers)
     plot_effort_energy(root, summary, controllers)
-    plot_velocities(root, summary, controllers)
+    # velocities.csv is written only by `limbic flock --velocities`.
+    if all(os.path.exists(os.path.join(root, name, "velocities.csv")) for name in controllers):
+        plot_velocities(root, summary, controllers)
 
 
 if __name__ == "__main__":

@@ -27,6 +27,16 @@
 # K_w = 0.08 were set for weaker terms and break the bound at the first steps, where close
 # initial pairs give large repulsions. Every run reports the violations it meets (summary.json,
 # theorem3_violations).
+#
+# Quadrotor agents (`--agent-model quadrotor`). The gains above make the α-lattice faster than a
+# quadrotor can follow: along a lattice edge 3.7 is a spring of stiffness c1^α·a·d²/(1 + εd²) and
+# its consensus part damps at c2^α·Σa_ij, while the PID cascade reaches a commanded acceleration
+# only through the attitude loop's lag and at most g·tan(max tilt). That lag acts on the lattice
+# like the network delay of chapter 5, and the flock breaks up and collides. So quadrotor agents
+# fly the same law with every c1 scaled by `quadrotor_gain_scale` (c2 = 2√c1 follows), which puts
+# the lattice's ringing below the attitude loop's bandwidth, and with the BEL learning rates
+# divided by its square, which keeps K·SI² (Theorem 3) and the learning's speed as they are with
+# the point agents.
 lattice_2d_m: 7.0
 lattice_3d_m: 4.0
 range_factor: 1.2             # r = 1.2 d
@@ -45,6 +55,7 @@ collision_distance_m: 1.0     # two agents closer than this have collided (a 0.5
                               # the random initial positions keep at least this spacing
 leader_speed_mps: 3.0         # the γ-agent moves along +x at this speed (eq. 3.10 with f_r = 0)
 init_spacing_factor: 0.8      # side of the initial square/cube = 0.8·d·n^(1/m)
+quadrotor_gain_scale: 0.05    # c1 gains × this, BEL rates ÷ its square, for quadrotor agents (header)
 resilient:                    # section 4.4
   disturbance_start_s: 10.0
   disturbance_end_s: 20.0

@@ -8,7 +8,7 @@ LIMBIC=${1:-build/apps/limbic}
 PYTHON=${LIMBIC_PYTHON:-python3}
 OUT=results/flocking
 run() {
-  "$LIMBIC" flock "$@" --out "$OUT"
+  "$LIMBIC" flock "$@" --velocities --out "$OUT"
   rc=$?
   [ "$rc" -le 3 ] || exit "$rc"
 }

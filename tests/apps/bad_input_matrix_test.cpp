@@ -313,6 +313,9 @@ const std::vector<BadInput>& badInputs() {
       {"flock_query_without_world", {"flock", "--scenario", "2d", "--query", "q", "--out", "@O"}, "--query"},
       {"flock_unknown_agent_model", {"flock", "--scenario", "2d", "--agent-model", "car", "--out", "@O"}, "--agent-model"},
       {"flock_seed_negative", {"flock", "--scenario", "2d", "--seed", "-1", "--out", "@O"}, "--seed"},
+      {"flock_threads_zero", {"flock", "--scenario", "2d", "--threads", "0", "--out", "@O"}, "--threads: must be an integer in [1, 256]"},
+      {"flock_threads_too_many", {"flock", "--scenario", "2d", "--threads", "1000", "--out", "@O"}, "--threads: must be an integer in [1, 256]"},
+      {"flock_threads_not_integer", {"flock", "--scenario", "2d", "--threads", "two", "--out", "@O"}, "--threads"},
       {"flock_out_unwritable", {"flock", "--scenario", "2d", "--duration", "0.1", "--controller", "olfati", "--out", "/proc/limbic/flock"}, "--out"},
       // --- fly ---
       {"fly_unknown_scenario", {"fly", "--scenario", "hover", "--out", "@O"}, "hover"},

@@ -56,7 +56,7 @@ TEST(FlockOutputs, EveryControllerWritesFiniteUnitLabelledFiles) {
   const fs::path scratch = testing::freshScratch("flock_outputs_all");
   const testing::CommandRun run = testing::runLimbic(
       {"flock", "--scenario", "delay", "--agents", "8", "--duration", "3", "--controller",
-       "olfati,olfati_scaled,belbic,rbelbic,gtbel", "--out", (scratch / "out").string()},
+       "olfati,olfati_scaled,belbic,rbelbic,gtbel", "--velocities", "--out", (scratch / "out").string()},
       scratch);
   ASSERT_TRUE(run.exit_code == 0 || run.exit_code == 3) << run.exit_code;
   const fs::path dir = scratch / "out" / "delay";
@@ -86,6 +86,7 @@ TEST(FlockOutputs, DivergingFlockExitsThreeNamingTheMetric) {
   ASSERT_EQ(run.stderr_lines.size(), 1u);
   EXPECT_NE(run.stderr_lines[0].find("diverged_at_s"), std::string::npos) << run.stderr_lines[0];
   EXPECT_NE(readFile(scratch / "out" / "2d" / "summary.json").find("\"theorem3_violations\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(scratch / "out" / "2d" / "belbic" / "velocities.csv"));  // only with --velocities
   expectFinite(scratch / "out");
 }
 

@@ -16,7 +16,9 @@ foreach(concept
     delay_buffer
     flock_controllers
     flock_simulation
-    flock_quadrotor)
+    flock_quadrotor
+    flock_collisions
+    worker_pool)
   limbic_add_test(control_${concept}_test SOURCES ${concept}_test.cpp LIBS limbic::control)
 endforeach()
 

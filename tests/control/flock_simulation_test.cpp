@@ -114,7 +114,10 @@ TEST(FlockSimulation, InitialConditionsAreSeededAndIdenticalAcrossControllers) {
   g.si_alpha = g.si_gamma = g.es_alpha = g.es_gamma = 1.0;
   g.rates = {0.002, 0.002};
   BelFlocking belbic("belbic", g, s.params);
-  const FlockRunResult first = simulateFlock(s, olfati), second = simulateFlock(s, belbic);
+  FlockRunOptions record;
+  record.record_agent_states = true;
+  const FlockRunResult first = simulateFlock(s, olfati, nullptr, record);
+  const FlockRunResult second = simulateFlock(s, belbic, nullptr, record);
   ASSERT_FALSE(first.positions.empty() || second.positions.empty());
   EXPECT_EQ(first.positions.front(), initialFlock(s).q);
   EXPECT_EQ(second.positions.front(), initialFlock(s).q);
@@ -125,6 +128,58 @@ TEST(FlockSimulation, InitialConditionsAreSeededAndIdenticalAcrossControllers) {
   for (const Eigen::Vector3d& q : initialFlock(s).q) {
     EXPECT_EQ(q.z(), 0.0);
     EXPECT_LE(q.cwiseAbs().maxCoeff(), 0.5 * s.init_side_m);
+  }
+}
+
+TEST(FlockSimulation, AgentStatesAreKeptOnlyWhenAsked) {
+  FlockScenario s = twentyAgents();
+  s.duration_s = 1.0;
+  OlfatiSaberFlocking olfati("olfati", 1.0);
+  const FlockRunResult lean = simulateFlock(s, olfati);
+  EXPECT_TRUE(lean.positions.empty());
+  EXPECT_TRUE(lean.velocities.empty());
+  FlockRunOptions record;
+  record.record_agent_states = true;
+  const FlockRunResult full = simulateFlock(s, olfati, nullptr, record);
+  ASSERT_EQ(full.positions.size(), full.samples.size());
+  ASSERT_EQ(full.velocities.size(), full.samples.size());
+  EXPECT_EQ(full.positions.back(), full.snapshots.back().q);
+  EXPECT_EQ(full.velocities.back(), full.snapshots.back().p);
+  expectIdentical(lean, full);  // recording does not touch the flock
+}
+
+TEST(FlockSimulation, AnyThreadCountGivesBitIdenticalRuns) {
+  // Enough agents that 2 and 3 threads each get chunks, with every per-agent path in use:
+  // delayed states, obstacles (β-agents), disturbance, uncertainty and a learning controller.
+  FlockScenario s = twentyAgents();
+  s.agents = 900;
+  s.init_side_m = 0.8 * s.params.d_m * 30.0;
+  s.duration_s = 1.5;
+  s.delay_s = 0.1;
+  s.disturbance_end_s = 1.0;
+  s.disturbance_mps2 = 2.0;
+  s.uncertainty = 0.1;
+  s.obstacles = std::make_shared<SphereObstacles>(std::vector<SphereObstacles::Sphere>{
+      {Eigen::Vector3d(0, 0, 0), 6.0}, {Eigen::Vector3d(50, 30, 0), 4.0}});
+  s.snapshot_times_s = {0.5, 1.0};
+  BelFlockingGains g;
+  g.si_alpha = g.si_beta = g.si_gamma = g.si_context = 0.1;
+  g.es_alpha = g.es_beta = g.es_gamma = 1.0;
+  g.es_context = 0.5;
+  g.rates = {1e-4, 1e-4};
+  std::vector<FlockRunResult> runs;
+  for (int threads : {1, 2, 3}) {
+    BelFlocking bel("bel", g, s.params);
+    FlockRunOptions options;
+    options.threads = threads;
+    runs.push_back(simulateFlock(s, bel, nullptr, options));
+  }
+  ASSERT_FALSE(runs[0].diverged);
+  EXPECT_LT(runs[0].min_clearance_m, s.params.r_obstacle_m);  // some agents sensed β-agents
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    expectIdentical(runs[0], runs[k]);
+    EXPECT_EQ(runs[0].learning_rate_violations, runs[k].learning_rate_violations);
+    EXPECT_EQ(runs[0].collided_pair_samples, runs[k].collided_pair_samples);
   }
 }
 

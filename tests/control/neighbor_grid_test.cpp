@@ -34,6 +34,25 @@ TEST(NeighborGrid, EqualsBruteForceOnRandomClouds) {
   }
 }
 
+TEST(NeighborGrid, ThreadedQueriesEqualBruteForce) {
+  // Clouds large enough that every worker gets a chunk, in both dimensions, for several counts.
+  std::mt19937_64 rng(11);
+  for (int threads : {2, 3}) {
+    WorkerPool workers(threads);
+    NeighborGrid grid;
+    for (int trial = 0; trial < 6; ++trial) {
+      const int dimension = trial % 2 == 0 ? 2 : 3;
+      const int n = 800 + static_cast<int>(rng() % 1500);
+      const std::vector<Eigen::Vector3d> points = cloud(n, 40.0 + trial * 20.0, dimension, rng);
+      NeighborLists from_grid, from_pairs;
+      grid.build(points, 6.0, dimension, from_grid, &workers);
+      bruteForceNeighbors(points, 6.0, dimension, from_pairs);
+      ASSERT_EQ(from_grid.offset, from_pairs.offset) << threads << " threads, trial " << trial;
+      ASSERT_EQ(from_grid.index, from_pairs.index) << threads << " threads, trial " << trial;
+    }
+  }
+}
+
 TEST(NeighborGrid, ScatteredOutliersStillExact) {
   // Two clusters 1e6 m apart: the grid grows its cells rather than allocating 1e12 of them.
   std::mt19937_64 rng(3);
