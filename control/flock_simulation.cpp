@@ -132,6 +132,68 @@ void accumulate(ControlSignalStats& stats, double& sum, double& sum_squares, con
   }
 }
 
+/// The agents placed so far, bucketed by cells of side >= `spacing` over the initial square or
+/// cube, so that testing a draw against every earlier agent reads only the cells around it.
+/// Which agents are within the spacing does not depend on the cells, so the draws accepted are
+/// those of the all-pairs test.
+class SpacingGrid {
+ public:
+  SpacingGrid(const Eigen::Vector3d& centre, double side_m, double spacing_m, int dimension, int n)
+      : spacing_squared_(spacing_m * spacing_m), dimension_(dimension), next_(static_cast<std::size_t>(n), -1) {
+    if (!(spacing_m > 0.0)) return;
+    // At most about 2n cells: a larger cell is still exact, only less selective.
+    const double max_per_axis = std::max(1.0, std::floor(std::pow(2.0 * n + 8.0, 1.0 / dimension)));
+    cell_m_ = std::max(spacing_m, side_m / max_per_axis);
+    per_axis_ = static_cast<long long>(std::floor(side_m / cell_m_)) + 1;
+    origin_ = centre - Eigen::Vector3d::Constant(0.5 * side_m);
+    head_.assign(static_cast<std::size_t>(std::pow(per_axis_, dimension)), -1);
+  }
+
+  /// True when q is at least the spacing from every agent inserted so far.
+  bool clear(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& placed) const {
+    if (head_.empty()) return true;
+    const Cell c = cellOf(q);
+    const long long z_reach = dimension_ == 3 ? 1 : 0;
+    for (long long z = std::max(0LL, c.z - z_reach); z <= std::min(per_axis_ - 1, c.z + z_reach); ++z) {
+      for (long long y = std::max(0LL, c.y - 1); y <= std::min(per_axis_ - 1, c.y + 1); ++y) {
+        for (long long x = std::max(0LL, c.x - 1); x <= std::min(per_axis_ - 1, c.x + 1); ++x) {
+          for (int j = head_[index({x, y, z})]; j >= 0; j = next_[j]) {
+            if ((placed[j] - q).squaredNorm() < spacing_squared_) return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  void insert(int i, const Eigen::Vector3d& q) {
+    if (head_.empty()) return;
+    const std::size_t cell = index(cellOf(q));
+    next_[i] = head_[cell];
+    head_[cell] = i;
+  }
+
+ private:
+  struct Cell {
+    long long x, y, z;
+  };
+  Cell cellOf(const Eigen::Vector3d& q) const {
+    const auto axis = [&](int k) {
+      return std::clamp(static_cast<long long>(std::floor((q[k] - origin_[k]) / cell_m_)), 0LL, per_axis_ - 1);
+    };
+    return {axis(0), axis(1), dimension_ == 3 ? axis(2) : 0};
+  }
+  std::size_t index(const Cell& c) const { return static_cast<std::size_t>((c.z * per_axis_ + c.y) * per_axis_ + c.x); }
+
+  double spacing_squared_;
+  int dimension_;
+  double cell_m_ = 1.0;
+  long long per_axis_ = 1;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::vector<int> head_;  ///< per cell: the last agent inserted, −1 when none
+  std::vector<int> next_;  ///< per agent: the agent inserted before it in its cell
+};
+
 bool diverged(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
               const VirtualLeader& leader, double limit_m) {
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -197,16 +259,16 @@ FlockSnapshot initialFlock(const FlockScenario& s) {
   snapshot.p.assign(s.agents, Eigen::Vector3d::Zero());
   // Uniform draws, rejecting any closer than the collision distance to an earlier agent, so a
   // run never starts collided (bounded retries: a square too small for n keeps the last draw).
-  const double spacing_squared = s.collision_distance_m * s.collision_distance_m;
+  SpacingGrid placed(planar(s.init_centre, s.params.dimension), s.init_side_m, s.collision_distance_m,
+                     s.params.dimension, s.agents);
   for (int i = 0; i < s.agents; ++i) {
     for (int attempt = 0; attempt < 100; ++attempt) {
       const double x = offset(rng), y = offset(rng);
       const double z = s.params.dimension == 3 ? offset(rng) : 0.0;
       snapshot.q[i] = planar(s.init_centre + Eigen::Vector3d(x, y, z), s.params.dimension);
-      bool clear = true;
-      for (int j = 0; j < i && clear && spacing_squared > 0.0; ++j) clear = (snapshot.q[j] - snapshot.q[i]).squaredNorm() >= spacing_squared;
-      if (clear) break;
+      if (placed.clear(snapshot.q[i], snapshot.q)) break;
     }
+    placed.insert(i, snapshot.q[i]);
   }
   return snapshot;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "control/flock_controllers.h"
@@ -180,6 +181,42 @@ TEST(FlockSimulation, AnyThreadCountGivesBitIdenticalRuns) {
     expectIdentical(runs[0], runs[k]);
     EXPECT_EQ(runs[0].learning_rate_violations, runs[k].learning_rate_violations);
     EXPECT_EQ(runs[0].collided_pair_samples, runs[k].collided_pair_samples);
+  }
+}
+
+/// initialFlock's placement by the all-pairs test: the reference the grid-backed one must equal.
+std::vector<Eigen::Vector3d> allPairsPlacement(const FlockScenario& s) {
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> offset(-0.5 * s.init_side_m, 0.5 * s.init_side_m);
+  std::vector<Eigen::Vector3d> q(s.agents);
+  for (int i = 0; i < s.agents; ++i) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const double x = offset(rng), y = offset(rng), z = s.params.dimension == 3 ? offset(rng) : 0.0;
+      q[i] = s.init_centre + Eigen::Vector3d(x, y, z);
+      if (s.params.dimension == 2) q[i].z() = 0.0;
+      bool clear = true;
+      for (int j = 0; j < i && clear; ++j) clear = (q[j] - q[i]).norm() >= s.collision_distance_m;
+      if (clear) break;
+    }
+  }
+  return q;
+}
+
+TEST(FlockSimulation, InitialPlacementEqualsTheAllPairsRejection) {
+  // Dense and sparse squares and cubes, and one too small for its agents (retries run out).
+  for (int dimension : {2, 3}) {
+    for (double side : {4.0, 30.0, 200.0}) {
+      FlockScenario s = twentyAgents();
+      s.params.dimension = dimension;
+      s.agents = 700;
+      s.init_side_m = side;
+      s.init_centre = Eigen::Vector3d(5, -3, 2);
+      s.collision_distance_m = 1.5;
+      for (std::uint64_t seed : {1, 2}) {
+        s.seed = seed;
+        ASSERT_EQ(initialFlock(s).q, allPairsPlacement(s)) << dimension << "-D, side " << side << ", seed " << seed;
+      }
+    }
   }
 }
 
