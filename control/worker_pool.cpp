@@ -12,10 +12,25 @@ WorkerPool::WorkerPool(int threads) {
   for (int worker = 1; worker < threads; ++worker) workers_.emplace_back([this, worker] { workerLoop(worker); });
 }
 
+namespace {
+
+/// Spin iterations before a thread sleeps: enough to cover the gap between two loops of a step.
+constexpr int kSpins = 4000;
+
+inline void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#else
+  std::this_thread::yield();
+#endif
+}
+
+}  // namespace
+
 WorkerPool::~WorkerPool() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
+    stopping_.store(true);
   }
   start_.notify_all();
   for (std::thread& worker : workers_) worker.join();
@@ -36,19 +51,22 @@ void WorkerPool::runChunk(int worker) {
 void WorkerPool::workerLoop(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    {
+    for (int spin = 0; spin < kSpins && generation_.load(std::memory_order_acquire) == seen && !stopping_.load(); ++spin) {
+      relax();
+    }
+    if (generation_.load(std::memory_order_acquire) == seen) {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-      if (stopping_) return;
-      seen = generation_;
-      if (worker >= chunks_) continue;  // this loop has fewer chunks than threads
+      start_.wait(lock, [&] { return stopping_.load() || generation_.load(std::memory_order_acquire) != seen; });
     }
-    runChunk(worker);
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      --pending_;
+    if (stopping_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
+    // Every worker reports every loop, even one with fewer chunks than threads, so no loop
+    // starts before each worker is done reading the last one.
+    if (worker < chunks_) runChunk(worker);
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      const std::lock_guard<std::mutex> lock(mutex_);  // so the caller cannot miss the notification
+      done_.notify_one();
     }
-    done_.notify_one();
   }
 }
 
@@ -60,21 +78,25 @@ void WorkerPool::run(int n, int min_chunk, const ChunkBody& body) {
     body(0, n, 0);
     return;
   }
+  body_ = &body;
+  n_ = n;
+  chunks_ = chunks;
+  error_ = nullptr;
+  pending_.store(threads() - 1, std::memory_order_relaxed);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    body_ = &body;
-    n_ = n;
-    chunks_ = chunks;
-    pending_ = chunks - 1;
-    error_ = nullptr;
-    ++generation_;
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
   runChunk(0);
+  for (int spin = 0; spin < kSpins && pending_.load(std::memory_order_acquire) > 0; ++spin) relax();
+  if (pending_.load(std::memory_order_acquire) > 0) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [&] { return pending_.load(std::memory_order_acquire) == 0; });
+  }
   std::exception_ptr error;
   {
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return pending_ == 0; });
+    const std::lock_guard<std::mutex> lock(mutex_);
     body_ = nullptr;
     error = error_;
   }

@@ -3,12 +3,15 @@
 /// A small fixed set of threads for the per-agent loops of a flock step. `run(n, body)` cuts
 /// [0, n) into one contiguous chunk per thread and returns when every chunk is done; the calling
 /// thread runs chunk 0. Each pool belongs to one simulation (no process-wide state), and one loop
-/// runs at a time.
+/// runs at a time. A flock step runs several short loops back to back, so threads spin briefly
+/// for the next loop (and the caller for the chunks' end) before they sleep: waking a sleeping
+/// thread can cost as much as a chunk on a busy machine.
 ///
 /// Invariant: a loop whose iterations write only their own agent's results gives bit-identical
 /// results for any thread count, because an iteration's arithmetic does not depend on which
 /// thread runs it.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -44,13 +47,14 @@ class WorkerPool {
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
+  // Set before `generation_` is advanced, read after it is seen: published by its release/acquire.
   const ChunkBody* body_ = nullptr;
   int n_ = 0;
   int chunks_ = 1;
-  int pending_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stopping_ = false;
-  std::exception_ptr error_;
+  std::atomic<int> pending_{0};              ///< workers not yet done with the current loop
+  std::atomic<std::uint64_t> generation_{0};  ///< one more per loop
+  std::atomic<bool> stopping_{false};
+  std::exception_ptr error_;                 ///< guarded by mutex_
 };
 
 /// Chunk floor of the per-agent loops of a flock step: below it, waking a thread costs about as
