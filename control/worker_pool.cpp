@@ -12,21 +12,6 @@ WorkerPool::WorkerPool(int threads) {
   for (int worker = 1; worker < threads; ++worker) workers_.emplace_back([this, worker] { workerLoop(worker); });
 }
 
-namespace {
-
-/// Spin iterations before a thread sleeps: enough to cover the gap between two loops of a step.
-constexpr int kSpins = 4000;
-
-inline void relax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#else
-  std::this_thread::yield();
-#endif
-}
-
-}  // namespace
-
 WorkerPool::~WorkerPool() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -51,10 +36,7 @@ void WorkerPool::runChunk(int worker) {
 void WorkerPool::workerLoop(int worker) {
   std::uint64_t seen = 0;
   for (;;) {
-    for (int spin = 0; spin < kSpins && generation_.load(std::memory_order_acquire) == seen && !stopping_.load(); ++spin) {
-      relax();
-    }
-    if (generation_.load(std::memory_order_acquire) == seen) {
+    {
       std::unique_lock<std::mutex> lock(mutex_);
       start_.wait(lock, [&] { return stopping_.load() || generation_.load(std::memory_order_acquire) != seen; });
     }
@@ -89,8 +71,7 @@ void WorkerPool::run(int n, int min_chunk, const ChunkBody& body) {
   }
   start_.notify_all();
   runChunk(0);
-  for (int spin = 0; spin < kSpins && pending_.load(std::memory_order_acquire) > 0; ++spin) relax();
-  if (pending_.load(std::memory_order_acquire) > 0) {
+  {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [&] { return pending_.load(std::memory_order_acquire) == 0; });
   }

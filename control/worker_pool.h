@@ -3,9 +3,8 @@
 /// A small fixed set of threads for the per-agent loops of a flock step. `run(n, body)` cuts
 /// [0, n) into one contiguous chunk per thread and returns when every chunk is done; the calling
 /// thread runs chunk 0. Each pool belongs to one simulation (no process-wide state), and one loop
-/// runs at a time. A flock step runs several short loops back to back, so threads spin briefly
-/// for the next loop (and the caller for the chunks' end) before they sleep: waking a sleeping
-/// thread can cost as much as a chunk on a busy machine.
+/// runs at a time. Idle threads sleep rather than spin: on a machine shared with other work a
+/// spinning thread takes the core the chunk it waits for needs.
 ///
 /// Invariant: a loop whose iterations write only their own agent's results gives bit-identical
 /// results for any thread count, because an iteration's arithmetic does not depend on which
