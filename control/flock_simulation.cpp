@@ -215,11 +215,12 @@ void computeFlockTerms(const FlockScenario& s, const std::vector<Eigen::Vector3d
     bruteForceNeighbors(q_seen, s.params.r_m, s.params.dimension, b.lists);
   }
   if (static_cast<int>(b.terms.alpha.size()) != n) b.terms.resize(n);
+  alphaPairs(q_seen, b.lists, s.params, sigma, b.pairs, &b.workers);
   // Each agent's terms depend only on the states: the chunks write disjoint entries.
   b.workers.run(n, kMinAgentsPerThread, [&](int begin, int end, int worker) {
     std::vector<BetaAgent>& betas = b.betas[static_cast<std::size_t>(worker)];
     for (int i = begin; i < end; ++i) {
-      b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma);  // 3.7 / 5.5
+      b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma, b.pairs.data());  // 3.7 / 5.5
       betas.clear();
       if (s.obstacles) s.obstacles->betaAgents(q[i], p[i], s.params.r_obstacle_m, betas);
       b.terms.beta[i] = betaTerm(q[i], p[i], betas, s.params, sigma);  // 3.8

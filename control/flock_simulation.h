@@ -115,6 +115,7 @@ struct FlockStepBuffers {
   enum class Search { kGrid, kBruteForce } search = Search::kGrid;  ///< brute force: reference only
   NeighborGrid grid;
   NeighborLists lists;  ///< neighbours of the positions as seen
+  std::vector<AlphaPair> pairs;  ///< eq. 3.7's pair values, one per entry of `lists`
   FlockTerms terms;
   WorkerPool workers;
   std::vector<std::vector<BetaAgent>> betas;  ///< one scratch list per worker

@@ -1,5 +1,6 @@
 #include "control/flocking.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -87,19 +88,45 @@ void FlockTerms::resize(int n) {
   beta_nearest_m.assign(n, 0.0);
 }
 
+void alphaPairs(const std::vector<Eigen::Vector3d>& q, const NeighborLists& neighbors, const FlockParams& params,
+                const SigmaConstants& sigma, std::vector<AlphaPair>& pairs, WorkerPool* workers) {
+  const int n = static_cast<int>(neighbors.offset.size()) - 1;
+  pairs.resize(neighbors.index.size());
+  forEachChunk(workers, n, kMinAgentsPerThread, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      for (int k = neighbors.offset[i]; k < neighbors.offset[i + 1]; ++k) {
+        const int j = neighbors.index[k];
+        if (j > i) pairs[k] = alphaPair(q[j] - q[i], params, sigma);
+      }
+    }
+  });
+  // Every entry j < i mirrors the entry i of j's list, which the loop above filled.
+  forEachChunk(workers, n, kMinAgentsPerThread, [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      for (int k = neighbors.offset[i]; k < neighbors.offset[i + 1]; ++k) {
+        const int j = neighbors.index[k];
+        if (j > i) continue;
+        const auto first = neighbors.index.begin() + neighbors.offset[j];
+        const auto last = neighbors.index.begin() + neighbors.offset[j + 1];
+        const auto mirror = std::lower_bound(first, last, i);
+        pairs[k] = mirror != last && *mirror == i ? pairs[static_cast<std::size_t>(mirror - neighbors.index.begin())]
+                                                  : alphaPair(q[j] - q[i], params, sigma);
+      }
+    }
+  });
+}
+
 Eigen::Vector3d alphaTerm(int i, const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
-                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma) {
+                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma,
+                          const AlphaPair* pairs) {
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
   Eigen::Vector3d consensus = Eigen::Vector3d::Zero();
   for (int k = neighbors.offset[i]; k < neighbors.offset[i + 1]; ++k) {
     const int j = neighbors.index[k];
     const Eigen::Vector3d offset = q[j] - q[i];
-    const double root = std::sqrt(1.0 + params.epsilon * offset.squaredNorm());
-    const double z = (root - 1.0) / params.epsilon;  // ‖q_j − q_i‖_σ
-    const Eigen::Vector3d n_ij = offset / root;
-    const double a_ij = bump(z / sigma.r_alpha, params.h_alpha);
-    gradient += (a_ij * phi(z - sigma.d_alpha, params.a, params.b)) * n_ij;  // φ_α(z) n_ij
-    consensus += a_ij * (p[j] - p[i]);
+    const AlphaPair pair = pairs ? pairs[k] : alphaPair(offset, params, sigma);
+    gradient += pair.gradient_weight * (offset / pair.root);  // φ_α(z) n_ij
+    consensus += pair.adjacency * (p[j] - p[i]);
   }
   return params.c1_alpha * gradient + params.c2_alpha * consensus;  // eq. 3.7
 }

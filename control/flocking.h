@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "control/worker_pool.h"
+
 namespace limbic {
 
 /// Parameters of the model. Lengths are Euclidean metres; the σ-space values d_α, r_α, d_β are
@@ -134,9 +136,34 @@ struct FlockTerms {
   void resize(int n);
 };
 
-/// u^α of agent i (eq. 3.7) from the positions and velocities it sees.
+/// What eq. 3.7 needs of one neighbour pair, from the offset q_j − q_i alone. The offset of
+/// (j, i) is the exact negative of that of (i, j), so both get bit-identical values and a step
+/// can compute each pair once.
+struct AlphaPair {
+  double root = 1.0;             ///< √(1 + ε‖q_j − q_i‖²): n_ij = (q_j − q_i)/root
+  double gradient_weight = 0.0;  ///< φ_α(‖q_j − q_i‖_σ) = a_ij·φ(z − d_α)
+  double adjacency = 0.0;        ///< a_ij = ρ_h(z/r_α)
+};
+inline AlphaPair alphaPair(const Eigen::Vector3d& offset, const FlockParams& params, const SigmaConstants& sigma) {
+  AlphaPair pair;
+  pair.root = std::sqrt(1.0 + params.epsilon * offset.squaredNorm());
+  const double z = (pair.root - 1.0) / params.epsilon;  // ‖q_j − q_i‖_σ
+  pair.adjacency = bump(z / sigma.r_alpha, params.h_alpha);
+  pair.gradient_weight = pair.adjacency * phi(z - sigma.d_alpha, params.a, params.b);
+  return pair;
+}
+
+/// alphaPair for every neighbour entry k of `neighbors` (pairs[k] for the pair i, index[k]),
+/// each pair computed once and copied to its mirror entry. The lists must be symmetric, as the
+/// r-neighbourhoods of eq. 3.2 are.
+void alphaPairs(const std::vector<Eigen::Vector3d>& q, const NeighborLists& neighbors, const FlockParams& params,
+                const SigmaConstants& sigma, std::vector<AlphaPair>& pairs, WorkerPool* workers = nullptr);
+
+/// u^α of agent i (eq. 3.7) from the positions and velocities it sees; `pairs` (from alphaPairs
+/// on the same q and lists) saves computing them again, null computes each here.
 Eigen::Vector3d alphaTerm(int i, const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
-                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma);
+                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma,
+                          const AlphaPair* pairs = nullptr);
 /// u^β of an agent at (q, p) from its β-agents (eq. 3.8).
 Eigen::Vector3d betaTerm(const Eigen::Vector3d& q, const Eigen::Vector3d& p, const std::vector<BetaAgent>& betas,
                          const FlockParams& params, const SigmaConstants& sigma);

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "control/flocking.h"
+#include "control/neighbor_grid.h"
 
 namespace limbic {
 namespace {
@@ -83,6 +85,32 @@ TEST(Flocking, AlphaGradientTermIsMinusTheNumericGradientOfPsiAlpha) {
       const Eigen::Vector3d step = h * Eigen::Vector3d::Unit(axis);
       const double gradient = (potential(step) - potential(-step)) / (2.0 * h);
       EXPECT_NEAR(u[axis], -gradient, 1e-6) << "distance " << distance << " axis " << axis;
+    }
+  }
+}
+
+TEST(Flocking, PairsComputedOnceEqualEachAgentsOwnToTheBit) {
+  // alphaPairs computes each pair for its lower index and mirrors it; alphaTerm with and
+  // without them must agree exactly, on one thread and on several.
+  const FlockParams p = seedParams2d();
+  const SigmaConstants s(p);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-60.0, 60.0), v(-2.0, 2.0);
+  std::vector<Eigen::Vector3d> q(900), velocities(900);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    q[i] = {x(rng), x(rng), 0.0};
+    velocities[i] = {v(rng), v(rng), 0.0};
+  }
+  NeighborLists lists;
+  bruteForceNeighbors(q, p.r_m, 2, lists);
+  for (int threads : {1, 3}) {
+    WorkerPool workers(threads);
+    std::vector<AlphaPair> pairs;
+    alphaPairs(q, lists, p, s, pairs, &workers);
+    ASSERT_EQ(pairs.size(), lists.index.size());
+    for (int i = 0; i < static_cast<int>(q.size()); ++i) {
+      ASSERT_EQ(alphaTerm(i, q, velocities, lists, p, s, pairs.data()), alphaTerm(i, q, velocities, lists, p, s))
+          << "agent " << i << ", " << threads << " threads";
     }
   }
 }
