@@ -218,7 +218,7 @@ void computeFlockTerms(const FlockScenario& s, const std::vector<Eigen::Vector3d
   alphaPairs(q_seen, b.lists, s.params, sigma, b.pairs, &b.workers);
   // Each agent's terms depend only on the states: the chunks write disjoint entries.
   b.workers.run(n, kMinAgentsPerThread, [&](int begin, int end, int worker) {
-    std::vector<BetaAgent>& betas = b.betas[static_cast<std::size_t>(worker)];
+    std::vector<BetaAgent>& betas = b.betas[static_cast<std::size_t>(worker)].value;
     for (int i = begin; i < end; ++i) {
       b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma, b.pairs.data());  // 3.7 / 5.5
       betas.clear();

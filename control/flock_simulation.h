@@ -118,7 +118,7 @@ struct FlockStepBuffers {
   std::vector<AlphaPair> pairs;  ///< eq. 3.7's pair values, one per entry of `lists`
   FlockTerms terms;
   WorkerPool workers;
-  std::vector<std::vector<BetaAgent>> betas;  ///< one scratch list per worker
+  std::vector<WorkerSlot<std::vector<BetaAgent>>> betas;  ///< one scratch list per worker
 };
 
 /// The three terms of eq. 3.6 for every agent: u^α from the states as seen (q_seen, p_seen;

@@ -102,7 +102,7 @@ void NeighborGrid::build(const std::vector<Eigen::Vector3d>& positions, double r
   // Each chunk lists its agents' neighbours into its own buffer and counts them per agent; the
   // buffers are then joined in agent order, so the lists do not depend on the chunking.
   forEachChunk(workers, n, kMinAgentsPerThread, [&](int begin, int end, int worker) {
-    std::vector<int>& local = chunk_index_[static_cast<std::size_t>(worker)];
+    std::vector<int>& local = chunk_index_[static_cast<std::size_t>(worker)].value;
     local.clear();
     chunk_begin_[static_cast<std::size_t>(worker)] = begin;
     for (int i = begin; i < end; ++i) {
@@ -118,7 +118,7 @@ void NeighborGrid::build(const std::vector<Eigen::Vector3d>& positions, double r
   for (int worker = 0; worker < threads; ++worker) {
     const int begin = chunk_begin_[static_cast<std::size_t>(worker)];
     if (begin < 0) continue;
-    const std::vector<int>& local = chunk_index_[static_cast<std::size_t>(worker)];
+    const std::vector<int>& local = chunk_index_[static_cast<std::size_t>(worker)].value;
     std::copy(local.begin(), local.end(), out.index.begin() + out.offset[begin]);
   }
 }

@@ -39,7 +39,7 @@ class NeighborGrid {
   std::vector<int> cursor_;
   std::vector<int> sorted_;                 ///< agent indices in cell order
   std::vector<Eigen::Vector3d> sorted_q_;   ///< their positions, in the same order
-  std::vector<std::vector<int>> chunk_index_;  ///< per worker: the lists of its chunk, concatenated
+  std::vector<WorkerSlot<std::vector<int>>> chunk_index_;  ///< per worker: its chunk's lists, concatenated
   std::vector<int> chunk_begin_;               ///< per worker: its chunk's first agent, −1 if none
 };
 

@@ -56,6 +56,13 @@ class WorkerPool {
   std::exception_ptr error_;                 ///< guarded by mutex_
 };
 
+/// One worker's scratch, alone on its cache line(s): scratch vectors of neighbouring workers
+/// that shared a line would make every push_back of one invalidate the other's.
+template <typename T>
+struct alignas(64) WorkerSlot {
+  T value;
+};
+
 /// Chunk floor of the per-agent loops of a flock step: below it, waking a thread costs about as
 /// much as the agents' work.
 constexpr int kMinAgentsPerThread = 256;
