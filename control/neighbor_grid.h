@@ -3,9 +3,10 @@
 /// The r-neighbourhoods of eq. 3.2, N_i = {j ≠ i : ‖q_j − q_i‖ < r}, by a uniform grid rebuilt
 /// every step: cells of side >= r/2 over the flock's bounding box, filled by a counting sort into
 /// one flat array of positions in cell order, so a query reads the cells within r of the agent's
-/// cell, row by row, from contiguous memory. Linear in n for a flock of bounded density. The queries run on the
-/// caller's WorkerPool when one is given; the lists are the same for any thread count. Buffers
-/// are kept between rebuilds; after the first steps a rebuild does not allocate.
+/// cell, row by row, from contiguous memory. Linear in n for a flock of bounded density. The
+/// queries run on the caller's WorkerPool when one is given; the lists are the same for any
+/// thread count. Buffers are kept between rebuilds; after the first steps a rebuild does not
+/// allocate.
 
 #include <Eigen/Core>
 

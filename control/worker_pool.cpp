@@ -63,10 +63,10 @@ void WorkerPool::run(int n, int min_chunk, const ChunkBody& body) {
   body_ = &body;
   n_ = n;
   chunks_ = chunks;
-  error_ = nullptr;
   pending_.store(threads() - 1, std::memory_order_relaxed);
   {
     const std::lock_guard<std::mutex> lock(mutex_);
+    error_ = nullptr;
     generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
