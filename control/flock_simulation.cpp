@@ -132,6 +132,68 @@ void accumulate(ControlSignalStats& stats, double& sum, double& sum_squares, con
   }
 }
 
+/// The agents placed so far, bucketed by cells of side >= `spacing` over the initial square or
+/// cube, so that testing a draw against every earlier agent reads only the cells around it.
+/// Which agents are within the spacing does not depend on the cells, so the draws accepted are
+/// those of the all-pairs test.
+class SpacingGrid {
+ public:
+  SpacingGrid(const Eigen::Vector3d& centre, double side_m, double spacing_m, int dimension, int n)
+      : spacing_squared_(spacing_m * spacing_m), dimension_(dimension), next_(static_cast<std::size_t>(n), -1) {
+    if (!(spacing_m > 0.0)) return;
+    // At most about 2n cells: a larger cell is still exact, only less selective.
+    const double max_per_axis = std::max(1.0, std::floor(std::pow(2.0 * n + 8.0, 1.0 / dimension)));
+    cell_m_ = std::max(spacing_m, side_m / max_per_axis);
+    per_axis_ = static_cast<long long>(std::floor(side_m / cell_m_)) + 1;
+    origin_ = centre - Eigen::Vector3d::Constant(0.5 * side_m);
+    head_.assign(static_cast<std::size_t>(std::pow(per_axis_, dimension)), -1);
+  }
+
+  /// True when q is at least the spacing from every agent inserted so far.
+  bool clear(const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& placed) const {
+    if (head_.empty()) return true;
+    const Cell c = cellOf(q);
+    const long long z_reach = dimension_ == 3 ? 1 : 0;
+    for (long long z = std::max(0LL, c.z - z_reach); z <= std::min(per_axis_ - 1, c.z + z_reach); ++z) {
+      for (long long y = std::max(0LL, c.y - 1); y <= std::min(per_axis_ - 1, c.y + 1); ++y) {
+        for (long long x = std::max(0LL, c.x - 1); x <= std::min(per_axis_ - 1, c.x + 1); ++x) {
+          for (int j = head_[index({x, y, z})]; j >= 0; j = next_[j]) {
+            if ((placed[j] - q).squaredNorm() < spacing_squared_) return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  void insert(int i, const Eigen::Vector3d& q) {
+    if (head_.empty()) return;
+    const std::size_t cell = index(cellOf(q));
+    next_[i] = head_[cell];
+    head_[cell] = i;
+  }
+
+ private:
+  struct Cell {
+    long long x, y, z;
+  };
+  Cell cellOf(const Eigen::Vector3d& q) const {
+    const auto axis = [&](int k) {
+      return std::clamp(static_cast<long long>(std::floor((q[k] - origin_[k]) / cell_m_)), 0LL, per_axis_ - 1);
+    };
+    return {axis(0), axis(1), dimension_ == 3 ? axis(2) : 0};
+  }
+  std::size_t index(const Cell& c) const { return static_cast<std::size_t>((c.z * per_axis_ + c.y) * per_axis_ + c.x); }
+
+  double spacing_squared_;
+  int dimension_;
+  double cell_m_ = 1.0;
+  long long per_axis_ = 1;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::vector<int> head_;  ///< per cell: the last agent inserted, −1 when none
+  std::vector<int> next_;  ///< per agent: the agent inserted before it in its cell
+};
+
 bool diverged(const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
               const VirtualLeader& leader, double limit_m) {
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -148,22 +210,27 @@ void computeFlockTerms(const FlockScenario& s, const std::vector<Eigen::Vector3d
   const int n = static_cast<int>(q.size());
   const SigmaConstants sigma(s.params);
   if (b.search == FlockStepBuffers::Search::kGrid) {
-    b.grid.build(q_seen, s.params.r_m, s.params.dimension, b.lists);
+    b.grid.build(q_seen, s.params.r_m, s.params.dimension, b.lists, &b.workers);
   } else {
     bruteForceNeighbors(q_seen, s.params.r_m, s.params.dimension, b.lists);
   }
   if (static_cast<int>(b.terms.alpha.size()) != n) b.terms.resize(n);
-  for (int i = 0; i < n; ++i) {
-    b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma);
-    b.betas.clear();
-    if (s.obstacles) s.obstacles->betaAgents(q[i], p[i], s.params.r_obstacle_m, b.betas);
-    b.terms.beta[i] = betaTerm(q[i], p[i], b.betas, s.params, sigma);
-    b.terms.beta_count[i] = static_cast<int>(b.betas.size());
-    double nearest = kInf;
-    for (const BetaAgent& beta : b.betas) nearest = std::min(nearest, (beta.position - q[i]).norm());
-    b.terms.beta_nearest_m[i] = b.betas.empty() ? 0.0 : nearest;
-    b.terms.gamma[i] = gammaTerm(q[i], p[i], leader, s.params);
-  }
+  alphaPairs(q_seen, b.lists, s.params, sigma, b.pairs, &b.workers);
+  // Each agent's terms depend only on the states: the chunks write disjoint entries.
+  b.workers.run(n, kMinAgentsPerThread, [&](int begin, int end, int worker) {
+    std::vector<BetaAgent>& betas = b.betas[static_cast<std::size_t>(worker)].value;
+    for (int i = begin; i < end; ++i) {
+      b.terms.alpha[i] = alphaTerm(i, q_seen, p_seen, b.lists, s.params, sigma, b.pairs.data());  // 3.7 / 5.5
+      betas.clear();
+      if (s.obstacles) s.obstacles->betaAgents(q[i], p[i], s.params.r_obstacle_m, betas);
+      b.terms.beta[i] = betaTerm(q[i], p[i], betas, s.params, sigma);  // 3.8
+      b.terms.beta_count[i] = static_cast<int>(betas.size());
+      double nearest = kInf;
+      for (const BetaAgent& beta : betas) nearest = std::min(nearest, (beta.position - q[i]).norm());
+      b.terms.beta_nearest_m[i] = betas.empty() ? 0.0 : nearest;
+      b.terms.gamma[i] = gammaTerm(q[i], p[i], leader, s.params);  // 3.9
+    }
+  });
 }
 
 void FlockScenario::validate(const std::string& where) const {
@@ -193,16 +260,16 @@ FlockSnapshot initialFlock(const FlockScenario& s) {
   snapshot.p.assign(s.agents, Eigen::Vector3d::Zero());
   // Uniform draws, rejecting any closer than the collision distance to an earlier agent, so a
   // run never starts collided (bounded retries: a square too small for n keeps the last draw).
-  const double spacing_squared = s.collision_distance_m * s.collision_distance_m;
+  SpacingGrid placed(planar(s.init_centre, s.params.dimension), s.init_side_m, s.collision_distance_m,
+                     s.params.dimension, s.agents);
   for (int i = 0; i < s.agents; ++i) {
     for (int attempt = 0; attempt < 100; ++attempt) {
       const double x = offset(rng), y = offset(rng);
       const double z = s.params.dimension == 3 ? offset(rng) : 0.0;
       snapshot.q[i] = planar(s.init_centre + Eigen::Vector3d(x, y, z), s.params.dimension);
-      bool clear = true;
-      for (int j = 0; j < i && clear && spacing_squared > 0.0; ++j) clear = (snapshot.q[j] - snapshot.q[i]).squaredNorm() >= spacing_squared;
-      if (clear) break;
+      if (placed.clear(snapshot.q[i], snapshot.q)) break;
     }
+    placed.insert(i, snapshot.q[i]);
   }
   return snapshot;
 }
@@ -228,7 +295,8 @@ int connectedComponents(const NeighborLists& neighbors) {
   return components;
 }
 
-FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller, const AgentPlant& plant) {
+FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller, const AgentPlant& plant,
+                             const FlockRunOptions& options) {
   const int n = s.agents;
   const int dim = s.params.dimension;
   FlockRunResult result;
@@ -245,7 +313,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
   for (int i = 0; i < n && delay_steps > 0; ++i) links.emplace_back(delay_steps, AgentState{q[i], p[i]});
   std::vector<Eigen::Vector3d> q_delayed(n), p_delayed(n);
 
-  FlockStepBuffers step_buffers;
+  FlockStepBuffers step_buffers(options.threads);
   const NeighborLists& seen_lists = step_buffers.lists;
   NeighborGrid true_grid;
   NeighborLists true_lists;
@@ -285,6 +353,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
     observation.neighbors = &seen_lists;
     observation.terms = &step_buffers.terms;
     observation.leader = leader;
+    observation.workers = &step_buffers.workers;
     controller.compute(observation, u);
     for (Eigen::Vector3d& ui : u) ui = planar(ui, dim);
     accumulate(result.control, sum, sum_squares, u, dim);
@@ -292,7 +361,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
     if (step % sample_every == 0 || step == steps) {
       const NeighborLists* lists = &seen_lists;
       if (delay_steps > 0) {
-        true_grid.build(q, s.params.r_m, dim, true_lists);
+        true_grid.build(q, s.params.r_m, dim, true_lists, &step_buffers.workers);
         lists = &true_lists;
       }
       FlockSample m = sampleMetrics(t, q, p, u, *lists, s, leader);
@@ -308,8 +377,10 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
         connected_since_s = t;
       }
       result.samples.push_back(m);
-      result.velocities.push_back(p);
-      result.positions.push_back(q);
+      if (options.record_agent_states) {
+        result.velocities.push_back(p);
+        result.positions.push_back(q);
+      }
     }
     while (next_snapshot < snapshot_times.size() && t + 0.5 * s.dt_s >= snapshot_times[next_snapshot]) {
       result.snapshots.push_back({t, q, p});

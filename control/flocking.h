@@ -8,8 +8,11 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 #include <vector>
+
+#include "control/worker_pool.h"
 
 namespace limbic {
 
@@ -38,16 +41,28 @@ struct FlockParams {
 
 // --- scalar functions of section 3.2.1 ---
 
+// The scalar functions run once per neighbour pair and step, so they are inline.
+
 /// ‖z‖_σ = (√(1 + ε‖z‖²) − 1)/ε from ‖z‖².
-double sigmaNormFromSquared(double norm_squared, double epsilon);
+inline double sigmaNormFromSquared(double norm_squared, double epsilon) {
+  return (std::sqrt(1.0 + epsilon * norm_squared) - 1.0) / epsilon;
+}
 /// ‖z‖_σ of a Euclidean length.
-double sigmaNorm(double norm, double epsilon);
+inline double sigmaNorm(double norm, double epsilon) { return sigmaNormFromSquared(norm * norm, epsilon); }
 /// σ_1(z) = z/√(1 + z²).
-double sigma1(double z);
+inline double sigma1(double z) { return z / std::sqrt(1.0 + z * z); }
 /// The bump ρ_h of eq. 3.5.
-double bump(double z, double h);
+inline double bump(double z, double h) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (z < 0.0 || z > 1.0) return 0.0;
+  if (z < h) return 1.0;
+  return 0.5 * (1.0 + std::cos(kPi * (z - h) / (1.0 - h)));
+}
 /// φ(z) = ½[(a + b)σ_1(z + c) + (a − b)], c = |a − b|/√(4ab), so φ(0) = 0.
-double phi(double z, double a, double b);
+inline double phi(double z, double a, double b) {
+  const double c = std::abs(a - b) / std::sqrt(4.0 * a * b);
+  return 0.5 * ((a + b) * sigma1(z + c) + (a - b));
+}
 /// φ_α(z) = ρ_h(z/r_α) φ(z − d_α), z in σ-space.
 double phiAlpha(double z, const FlockParams& params);
 /// φ_β(z) = ρ_h(z/d_β)(σ_1(z − d_β) − 1), z in σ-space.
@@ -121,9 +136,34 @@ struct FlockTerms {
   void resize(int n);
 };
 
-/// u^α of agent i (eq. 3.7) from the positions and velocities it sees.
+/// What eq. 3.7 needs of one neighbour pair, from the offset q_j − q_i alone. The offset of
+/// (j, i) is the exact negative of that of (i, j), so both get bit-identical values and a step
+/// can compute each pair once.
+struct AlphaPair {
+  double root = 1.0;             ///< √(1 + ε‖q_j − q_i‖²): n_ij = (q_j − q_i)/root
+  double gradient_weight = 0.0;  ///< φ_α(‖q_j − q_i‖_σ) = a_ij·φ(z − d_α)
+  double adjacency = 0.0;        ///< a_ij = ρ_h(z/r_α)
+};
+inline AlphaPair alphaPair(const Eigen::Vector3d& offset, const FlockParams& params, const SigmaConstants& sigma) {
+  AlphaPair pair;
+  pair.root = std::sqrt(1.0 + params.epsilon * offset.squaredNorm());
+  const double z = (pair.root - 1.0) / params.epsilon;  // ‖q_j − q_i‖_σ
+  pair.adjacency = bump(z / sigma.r_alpha, params.h_alpha);
+  pair.gradient_weight = pair.adjacency * phi(z - sigma.d_alpha, params.a, params.b);
+  return pair;
+}
+
+/// alphaPair for every neighbour entry k of `neighbors` (pairs[k] for the pair i, index[k]),
+/// each pair computed once and copied to its mirror entry. The lists must be symmetric, as the
+/// r-neighbourhoods of eq. 3.2 are.
+void alphaPairs(const std::vector<Eigen::Vector3d>& q, const NeighborLists& neighbors, const FlockParams& params,
+                const SigmaConstants& sigma, std::vector<AlphaPair>& pairs, WorkerPool* workers = nullptr);
+
+/// u^α of agent i (eq. 3.7) from the positions and velocities it sees; `pairs` (from alphaPairs
+/// on the same q and lists) saves computing them again, null computes each here.
 Eigen::Vector3d alphaTerm(int i, const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
-                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma);
+                          const NeighborLists& neighbors, const FlockParams& params, const SigmaConstants& sigma,
+                          const AlphaPair* pairs = nullptr);
 /// u^β of an agent at (q, p) from its β-agents (eq. 3.8).
 Eigen::Vector3d betaTerm(const Eigen::Vector3d& q, const Eigen::Vector3d& p, const std::vector<BetaAgent>& betas,
                          const FlockParams& params, const SigmaConstants& sigma);
