@@ -15,7 +15,7 @@
 #
 # Components and what a consumer of each needs (find_dependency in limbicConfig.cmake). The
 # libraries are static, so their private dependencies are linked by the consumer too:
-#   control         Eigen3, yaml-cpp
+#   control         Eigen3, yaml-cpp, Threads (the flock step's worker pool)
 #   control_tuning  control + Ceres
 #   geometry        Eigen3, yaml-cpp, fcl, assimp
 #   planning        geometry + control + ompl, Threads

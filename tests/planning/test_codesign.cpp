@@ -155,10 +155,13 @@ TEST(CoDesign, SameFlightTwice) {
 }
 
 TEST(CoDesign, SealedGoalIsReportedUnreachableBeforeTheTimeLimit) {
+  // The proof is the planner's, so the flight uses the controller that stays in the envelope
+  // while it searches the box: the shipped BELBIC's attitude loop leaves it in this flight
+  // (README, controllers).
   const auto world = shippedWorld("sealed");
   const Query& query = world->queries().front();
   const QuadrotorParams nominal = nominalParams();
-  const auto controller = makeController(defaultControllerGains("bel"), nominal);
+  const auto controller = makeController(defaultControllerGains("pid"), nominal);
   CoDesignOptions options;
   options.max_flight_time_s = 120.0;
   const CoDesignResult result =
