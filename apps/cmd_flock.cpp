@@ -287,10 +287,10 @@ int runFlock(const FlockOptions& options) {
   }
   requireFreeStart(scenario);
   if (options.html_given) prepareHtmlFile(options.html_file, "--html");
-  // --agent-model quadrotor: the OS4 model under the default PID cascade, one per agent, its
-  // controller at the flock's rate.
+  // --agent-model quadrotor: the OS4 model under the agents' PID cascade (flockAgentGains), one
+  // per agent, its controller at the flock's rate.
   const QuadrotorParams os4 = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
-  const std::unique_ptr<Controller> agent_controller = makeController(defaultControllerGains("pid"), os4);
+  const std::unique_ptr<Controller> agent_controller = makeController(flockAgentGains(), os4);
   SimulationConfig agent_config;
   agent_config.control_rate_hz = 1.0 / scenario.dt_s;
   agent_config.physics_rate_hz = 10.0 * agent_config.control_rate_hz;

@@ -4,6 +4,8 @@
 #include <memory>
 #include <vector>
 
+#include "control/yaml_fields.h"
+
 namespace limbic {
 
 AgentPlant makeQuadrotorAgents(const FlockSnapshot& initial, int dimension, const QuadrotorParams& params,
@@ -31,6 +33,10 @@ AgentPlant makeQuadrotorAgents(const FlockSnapshot& initial, int dimension, cons
       if (dimension == 2) q[i].z() = p[i].z() = 0.0;  // the altitude loop holds the plane
     }
   };
+}
+
+ControllerGains flockAgentGains() {
+  return loadControllerGains(yaml_fields::defaultConfigPath("flock_agent_pid_gains.yaml"));
 }
 
 }  // namespace limbic

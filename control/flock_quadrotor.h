@@ -17,6 +17,10 @@ namespace limbic {
 /// An AgentPlant of `initial.q.size()` quadrotors hovering at the initial positions (2-D flocks
 /// fly in the plane z = 0 and see only x, y). Each agent's controller is a copy of `controller`.
 /// An agent whose flight diverges gets non-finite states, which the simulation reports.
+/// The gains of the quadrotor agents' PID cascade (control/config/flock_agent_pid_gains.yaml,
+/// whose header says why they are not the shipped pid_gains.yaml).
+ControllerGains flockAgentGains();
+
 AgentPlant makeQuadrotorAgents(const FlockSnapshot& initial, int dimension, const QuadrotorParams& params,
                                const Controller& controller, const SimulationConfig& config);
 

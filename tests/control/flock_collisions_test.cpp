@@ -118,7 +118,7 @@ TEST(FlockCollisions, QuadrotorAgentsAtTheirScaledGainsStayCollisionFree) {
   // The config's quadrotor_gain_scale puts the lattice below the attitude loop's bandwidth;
   // at the point agents' gains the same quadrotors collide within seconds.
   const QuadrotorParams os4 = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
-  const std::unique_ptr<Controller> pid = makeController(defaultControllerGains("pid"), os4);
+  const std::unique_ptr<Controller> pid = makeController(flockAgentGains(), os4);
   SimulationConfig rates;
   rates.control_rate_hz = 100.0;
   rates.physics_rate_hz = 1000.0;

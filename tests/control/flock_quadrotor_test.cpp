@@ -20,7 +20,7 @@ TEST(FlockQuadrotor, QuadrotorAgentsFollowTheLeaderWithoutDiverging) {
   s.leader.position = s.init_centre;
   s.leader.velocity = Eigen::Vector3d(0.5, 0, 0);
   const QuadrotorParams os4 = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
-  const auto pid = makeController(defaultControllerGains("pid"), os4);
+  const auto pid = makeController(flockAgentGains(), os4);
   SimulationConfig config;
   config.control_rate_hz = 100.0;
   config.physics_rate_hz = 1000.0;
