@@ -142,12 +142,6 @@ std::string knownScenarios() {
   return known;
 }
 
-std::string knownControllers() {
-  std::string known;
-  for (const std::string& name : controllerNames()) known += (known.empty() ? "" : "|") + name;
-  return known;
-}
-
 /// The comma-separated --scenario list, each item a scenario or a group of them.
 std::vector<Scenario> requestedScenarios(const std::string& list, const QuadrotorParams& nominal, std::uint64_t seed) {
   if (list.empty()) throw std::invalid_argument("fly: --scenario is required (" + knownScenarios() + ")");
@@ -453,7 +447,7 @@ void addFlyCommand(CLI::App& root, int& exit_code) {
   fly->add_option("--scenario", options->scenario,
                   "Comma-separated scenarios or groups: " + knownScenarios());
   fly->add_option("--controller", options->controllers,
-                  "Comma-separated controller names (" + knownControllers() +
+                  "Comma-separated controller names (" + joinedControllerNames() +
                       "); NAME+warm flies NAME after one training square, keeping what it learned")
       ->capture_default_str();
   fly->add_option("--gains", options->gains_files, "Gains YAML (its 'controller' key says whose); repeatable")

@@ -37,12 +37,6 @@ const std::map<std::string, ControllerFactory>& registry() {
   return factories;
 }
 
-std::string joinedNames() {
-  std::string names;
-  for (const std::string& name : controllerNames()) names += (names.empty() ? "" : "|") + name;
-  return names;
-}
-
 }  // namespace
 
 std::vector<std::string> controllerNames() {
@@ -51,9 +45,15 @@ std::vector<std::string> controllerNames() {
   return names;
 }
 
+std::string joinedControllerNames() {
+  std::string names;
+  for (const std::string& name : controllerNames()) names += (names.empty() ? "" : "|") + name;
+  return names;
+}
+
 void requireRegisteredController(const std::string& name, const std::string& where) {
   if (registry().count(name) == 0) {
-    throw std::invalid_argument(where + ": unknown controller '" + name + "' (known: " + joinedNames() + ")");
+    throw std::invalid_argument(where + ": unknown controller '" + name + "' (known: " + joinedControllerNames() + ")");
   }
 }
 

@@ -53,6 +53,8 @@ using ControllerFactory = std::function<std::unique_ptr<Controller>(
 
 /// Names in the registry, sorted.
 std::vector<std::string> controllerNames();
+/// The same names joined by '|', as error messages and help texts list them.
+std::string joinedControllerNames();
 /// Throws std::invalid_argument "<where>: unknown controller 'name' (known: ...)" for a name
 /// that is not in the registry.
 void requireRegisteredController(const std::string& name, const std::string& where);
