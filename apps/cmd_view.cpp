@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "apps/viewer/scene_build.h"
+#include "planning/evaluation/path_csv.h"
 
 namespace limbic::app {
 namespace {

@@ -42,11 +42,11 @@ BelbicGains BelbicGains::fromYaml(const YAML::Node& root, const std::string& whe
     yf::requireKnownKeys(node, axis_keys, axis_where);
     BelbicAxisGains& axis = g.axes[i];
     for (int k = 0; k < 3; ++k) {
-      axis.si_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 1), axis_where);
-      axis.es_gains[k] = yf::nonNegative(node, "k" + std::to_string(k + 4), axis_where);
+      axis.si_gains[k] = yf::gain(node, "k" + std::to_string(k + 1), axis_where);
+      axis.es_gains[k] = yf::gain(node, "k" + std::to_string(k + 4), axis_where);
     }
-    if (effort) axis.effort_weight = yf::nonNegative(node, "k7", axis_where);
-    axis.rates = {yf::nonNegative(node, "kv", axis_where), yf::nonNegative(node, "kw", axis_where)};
+    if (effort) axis.effort_weight = yf::gain(node, "k7", axis_where);
+    axis.rates = {yf::gain(node, "kv", axis_where), yf::gain(node, "kw", axis_where)};
     axis.integral_limit = yf::nonNegative(node, "integral_limit", axis_where);
   }
   return g;

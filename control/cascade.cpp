@@ -36,9 +36,9 @@ PositionLoopGains PositionLoopGains::fromYaml(const YAML::Node& node, const std:
   namespace yf = yaml_fields;
   yf::requireKnownKeys(node, {"kp", "ki", "kd", "integral_limit_ms", "max_tilt_deg"}, where);
   PositionLoopGains g;
-  g.kp = yf::nonNegative(node, "kp", where);
-  g.ki = yf::nonNegative(node, "ki", where);
-  g.kd = yf::nonNegative(node, "kd", where);
+  g.kp = yf::gain(node, "kp", where);
+  g.ki = yf::gain(node, "ki", where);
+  g.kd = yf::gain(node, "kd", where);
   g.integral_limit_ms = yf::nonNegative(node, "integral_limit_ms", where);
   const double max_tilt_deg = yf::positive(node, "max_tilt_deg", where);
   if (max_tilt_deg >= 60.0) throw std::invalid_argument(where + ": field 'max_tilt_deg' must be < 60");

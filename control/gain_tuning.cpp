@@ -264,11 +264,30 @@ std::vector<double> gainValues(const ControllerGains& gains, const std::vector<T
   return values;
 }
 
+/// The tunable values of `gains`, once the gains pass the validation every flight of them
+/// passes (the controller's own, so `tune --init` refuses exactly what `fly --gains` refuses)
+/// and lie inside the search box.
+std::vector<double> startingValues(const ControllerGains& gains, const std::vector<TunableGain>& tunables,
+                                   const QuadrotorParams& nominal) {
+  makeController(gains, nominal);
+  const std::vector<double> values = gainValues(gains, tunables);
+  for (std::size_t i = 0; i < tunables.size(); ++i) {
+    const TunableGain& t = tunables[i];
+    if (values[i] < t.lower || values[i] > t.upper) {
+      throw std::invalid_argument(gains.source + ": " + t.fields.front() + " = " + shortestText(values[i]) +
+                                  " is outside its tuning bounds [" + shortestText(t.lower) + ", " +
+                                  shortestText(t.upper) + "]");
+    }
+  }
+  return values;
+}
+
 GainEvaluation evaluateGains(const ControllerGains& gains, const std::vector<Scenario>& scenarios,
                              const QuadrotorParams& nominal, const GainTuningOptions& options) {
   const std::vector<TunableGain> tunables =
       options.tunables.empty() ? defaultTunableGains(gains.controller) : options.tunables;
   validate(options, tunables, scenarios);
+  makeController(gains, nominal);
   return evaluate(TuningResiduals(gains, tunables, scenarios, nominal, options), gainValues(gains, tunables));
 }
 
@@ -277,16 +296,7 @@ GainTuningResult tuneGains(const ControllerGains& initial, const std::vector<Sce
   GainTuningResult result;
   result.tunables = options.tunables.empty() ? defaultTunableGains(initial.controller) : options.tunables;
   validate(options, result.tunables, scenarios);
-  result.initial_values = gainValues(initial, result.tunables);
-  for (std::size_t i = 0; i < result.tunables.size(); ++i) {
-    const TunableGain& t = result.tunables[i];
-    const double v = result.initial_values[i];
-    if (v < t.lower || v > t.upper) {
-      throw std::invalid_argument(initial.source + ": " + t.fields.front() + " = " + std::to_string(v) +
-                                  " is outside its tuning bounds [" + std::to_string(t.lower) + ", " +
-                                  std::to_string(t.upper) + "]");
-    }
-  }
+  result.initial_values = startingValues(initial, result.tunables, nominal);
 
   // Ceres owns the cost function; the residuals object it wraps is shared with the evaluations.
   const TuningResiduals residuals(initial, result.tunables, scenarios, nominal, options);

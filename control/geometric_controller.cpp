@@ -18,7 +18,7 @@ std::pair<double, double> attitudeGains(const YAML::Node& root, const std::strin
   const std::string section_where = where + ": " + key;
   const YAML::Node node = yf::section(root, key, where);
   yf::requireKnownKeys(node, {"kR", "kOmega"}, section_where);
-  return {yf::positive(node, "kR", section_where), yf::positive(node, "kOmega", section_where)};
+  return {yf::positiveGain(node, "kR", section_where), yf::positiveGain(node, "kOmega", section_where)};
 }
 
 YAML::Node attitudeNode(double kR, double kOmega) {
@@ -36,8 +36,8 @@ GeometricGains GeometricGains::fromYaml(const YAML::Node& root, const std::strin
   const YAML::Node position = yf::section(root, "position", where);
   yf::requireKnownKeys(position, {"kx", "kv"}, where + ": position");
   GeometricGains g;
-  g.kx = yf::positive(position, "kx", where + ": position");
-  g.kv = yf::positive(position, "kv", where + ": position");
+  g.kx = yf::positiveGain(position, "kx", where + ": position");
+  g.kv = yf::positiveGain(position, "kv", where + ": position");
   std::tie(g.kR_tilt, g.kOmega_tilt) = attitudeGains(root, "attitude", where);
   std::tie(g.kR_yaw, g.kOmega_yaw) = attitudeGains(root, "yaw", where);
   return g;

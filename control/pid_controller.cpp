@@ -20,8 +20,8 @@ PidGains PidGains::fromYaml(const YAML::Node& root, const std::string& where) {
     const std::string axis_where = where + ": " + kInnerAxisNames[i];
     const YAML::Node node = yf::section(root, kInnerAxisNames[i], where);
     yf::requireKnownKeys(node, {"kp", "ki", "kd", "integral_limit"}, axis_where);
-    g.axes[i] = {yf::nonNegative(node, "kp", axis_where), yf::nonNegative(node, "ki", axis_where),
-                 yf::nonNegative(node, "kd", axis_where), yf::nonNegative(node, "integral_limit", axis_where)};
+    g.axes[i] = {yf::gain(node, "kp", axis_where), yf::gain(node, "ki", axis_where),
+                 yf::gain(node, "kd", axis_where), yf::nonNegative(node, "integral_limit", axis_where)};
   }
   return g;
 }

@@ -111,6 +111,16 @@ double inRange(const YAML::Node& node, const std::string& key, const std::string
   return value;
 }
 
+double gain(const YAML::Node& node, const std::string& key, const std::string& where) {
+  return inRange(node, key, where, 0.0, kMaxGain);
+}
+
+double positiveGain(const YAML::Node& node, const std::string& key, const std::string& where) {
+  const double value = gain(node, key, where);
+  if (value == 0.0) throw std::invalid_argument(where + ": field '" + key + "' must be > 0");
+  return value;
+}
+
 std::string defaultConfigPath(const std::string& file_name) {
   return dataDir() + "/config/" + file_name;
 }

@@ -30,6 +30,15 @@ double nonNegative(const YAML::Node& node, const std::string& key, const std::st
 /// As `number`, but also requires min <= value <= max.
 double inRange(const YAML::Node& node, const std::string& key, const std::string& where, double min, double max);
 
+/// A feedback gain at `node[key]`, in SI units: >= 0 (gain) or > 0 (positiveGain), and at most
+/// kMaxGain. Every gains file goes through these, whichever command reads it, so that a gain is
+/// refused (or accepted) alike by `fly --gains`, `tune --init` and the Python module.
+/// The bound is far above any gain a quadrotor loop can use: beyond it a micrometre of error
+/// asks the actuators for more than a newton, i.e. the loop only saturates.
+inline constexpr double kMaxGain = 1e6;
+double gain(const YAML::Node& node, const std::string& key, const std::string& where);
+double positiveGain(const YAML::Node& node, const std::string& key, const std::string& where);
+
 /// A non-negative integer at `node[key]` (at most 1e9); throws "<where>: field 'key' ..." otherwise.
 int count(const YAML::Node& node, const std::string& key, const std::string& where);
 /// The scalar text at `node[key]`; throws "<where>: missing field 'key'" if absent or not a scalar.

@@ -20,6 +20,7 @@ add_library(limbic_planning
   evaluation/path_metrics.cpp
   evaluation/output_format.cpp
   evaluation/plan_output.cpp
+  evaluation/path_csv.cpp
   evaluation/benchmark_log.cpp
   evaluation/compare.cpp
   evaluation/compare_shard.cpp

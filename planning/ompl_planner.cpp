@@ -247,6 +247,21 @@ Path toPath(const og::PathGeometric& geometric) {
   return path;
 }
 
+/// The answer when the start already lies in the goal region: the start alone, or the start
+/// and the goal when they differ and the segment between them is free (as the BEL planner
+/// answers). OMPL's bidirectional planners would grow both trees anyway and return a loop.
+PlanResult startInGoalRegion(const PlanningProblem& problem) {
+  PlanResult result;
+  result.path = {problem.start};
+  if (problem.start != problem.goal && problem.checker->segmentFree(problem.start, problem.goal)) {
+    result.path.push_back(problem.goal);
+  }
+  result.stats.collision_checks = 2;  // the segment, then the path's own validation
+  result.status = problem.checker->validatePath(result.path) ? PlannerStatus::kApproximateSolution
+                                                              : PlannerStatus::kExactSolution;
+  return result;
+}
+
 }  // namespace
 
 bool isAnytime(OmplAlgorithm algorithm) {
@@ -301,6 +316,11 @@ PlanResult OmplPlanner::solveValid(const PlanningProblem& problem, const StopCon
   const auto elapsed_s = [&started] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
+  if ((problem.start - problem.goal).norm() <= problem.goal_tolerance_m) {
+    PlanResult result = startInGoalRegion(problem);
+    result.stats.planning_time_s = elapsed_s();
+    return result;
+  }
   PlanResult result;
   QueryTally tally;
 

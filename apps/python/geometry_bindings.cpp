@@ -123,7 +123,7 @@ void bindChecker(py::module_& m) {
              }
              return std::make_shared<CollisionChecker>(world, RobotBody::sphere(radius));
            }),
-           py::arg("world"), py::arg("radius") = py::none(),
+           py::arg("world").none(false), py::arg("radius") = py::none(),
            "A sphere body of `radius` m (default: the world's robot radius).")
       .def_property_readonly("radius", [](const CollisionChecker& c) { return c.body().radius_m; })
       .def(

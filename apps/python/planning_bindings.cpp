@@ -219,22 +219,22 @@ void bindPlanning(py::module_& m) {
                std::to_string(o.result.path.size()) + " waypoints>";
       });
 
-  m.def("plan", &plan, py::arg("world"), py::kw_only(), py::arg("query") = py::none(), py::arg("planner") = "bel",
-        py::arg("params") = py::dict(), py::arg("seed") = 1, py::arg("time_limit") = 5.0,
+  m.def("plan", &plan, py::arg("world").none(false), py::kw_only(), py::arg("query") = py::none(), py::arg("planner") = "bel",
+        py::arg("params").none(false) = py::dict(), py::arg("seed") = 1, py::arg("time_limit") = 5.0,
         py::arg("goal_tolerance") = 0.05, py::arg("radius") = py::none(), py::arg("start") = py::none(),
         py::arg("goal") = py::none(),
         "Plans one query of `world` (by name, or `start`/`goal`, default the first) with a planner of "
         "planner_names(); params as `limbic plan --param`. Deterministic for a given seed; the same "
         "result as `limbic plan` with the same arguments. Raises ValueError for bad input.");
 
-  m.def("compare", &compare, py::arg("worlds"), py::kw_only(), py::arg("planners"), py::arg("runs") = 10,
+  m.def("compare", &compare, py::arg("worlds").none(false), py::kw_only(), py::arg("planners").none(false), py::arg("runs") = 10,
         py::arg("time_limit") = 1.0, py::arg("seed") = 1, py::arg("jobs") = 1, py::arg("simplify") = false,
-        py::arg("params") = py::dict(), py::arg("goal_tolerance") = 0.05,
+        py::arg("params").none(false) = py::dict(), py::arg("goal_tolerance") = 0.05,
         "Runs every planner `runs` times on every query of every world file (as `limbic compare`) and "
         "returns one dict per run with the columns of runs.csv and the run's path. params: "
         "{planner: {key: value}}.");
 
-  m.def("fly_codesign", &flyCoDesignMission, py::arg("world"), py::kw_only(), py::arg("query") = py::none(),
+  m.def("fly_codesign", &flyCoDesignMission, py::arg("world").none(false), py::kw_only(), py::arg("query") = py::none(),
         py::arg("controller") = "bel", py::arg("gains") = py::none(), py::arg("flight_limit") = 0.0,
         py::arg("safety_margin") = CoDesignOptions{}.safety_margin_m,
         "Flies the co-design loop (online BEL planner + controller) on one query of `world`, as "

@@ -157,31 +157,6 @@ Bounds flockBounds(const std::vector<SceneFlock>& flocks, const std::vector<Scen
   return groundedBounds(box);
 }
 
-std::vector<Eigen::Vector3d> readPathCsv(const std::string& file, const std::string& flag) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument(flag + ": cannot read " + file);
-  std::string line;
-  // x_m,y_m,z_m is what `plan` writes; x,y,z is the header of files written before units.
-  if (!std::getline(in, line) || (line.rfind("x_m,y_m,z_m", 0) != 0 && line.rfind("x,y,z", 0) != 0)) {
-    throw std::invalid_argument(flag + ": " + file + ": the first line must be the header x_m,y_m,z_m");
-  }
-  std::vector<Eigen::Vector3d> points;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    std::istringstream fields(line);
-    Eigen::Vector3d p;
-    char comma1 = 0, comma2 = 0;
-    fields >> p.x() >> comma1 >> p.y() >> comma2 >> p.z();
-    if (!fields || comma1 != ',' || comma2 != ',' || !p.allFinite()) {
-      throw std::invalid_argument(flag + ": " + file + ": line " + std::to_string(number) +
-                                  " is not three finite numbers x,y,z");
-    }
-    points.push_back(p);
-  }
-  if (points.empty()) throw std::invalid_argument(flag + ": " + file + ": no points");
-  return points;
-}
-
 void prepareHtmlFile(const std::string& file, const std::string& flag) {
   if (file.empty()) throw std::invalid_argument(flag + ": empty file name");
   const std::filesystem::path parent = std::filesystem::path(file).parent_path();

@@ -42,10 +42,6 @@ std::vector<SceneSphere> flockSpheres(const FlockScenario& scenario);
 /// A box around every agent sample and sphere with a margin, down to the ground (z = 0).
 Bounds flockBounds(const std::vector<SceneFlock>& flocks, const std::vector<SceneSphere>& spheres);
 
-/// The points of a path CSV (header x_m,y_m,z_m, as `plan` writes path.csv); throws
-/// std::invalid_argument "<flag>: <file>: ..." for a missing or malformed file.
-std::vector<Eigen::Vector3d> readPathCsv(const std::string& file, const std::string& flag);
-
 /// Creates the folder of the page file `file` and checks that the file can be written, before a
 /// command does its work; throws std::invalid_argument "<flag>: ..." otherwise.
 void prepareHtmlFile(const std::string& file, const std::string& flag);

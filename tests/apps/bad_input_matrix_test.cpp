@@ -61,6 +61,10 @@ void writeBadFiles(const fs::path& d) {
   write("garbage.stl", "solid nothing\nthis is not an stl\n");
   write("nan_mesh.yaml", meshWorld("file: nan.obj"));
   write("short_row_path.csv", "x,y,z\n1,2,3\n1,2\n");
+  write("extra_column_path.csv", "x_m,y_m,z_m\n1,2,3\n1,2,3,4\n");
+  write("trailing_garbage_path.csv", "x_m,y_m,z_m\n1,2,3\n1,2,3abc\n");
+  write("spaced_header_path.csv", "x_m,y_m,z_m,t_s\n1,2,3,0\n");
+
   write("inf_mesh.yaml", meshWorld("file: inf.obj"));
   write("float_overflow_mesh.yaml", meshWorld("file: float_overflow.obj"));
   write("flat_mesh.yaml", meshWorld("file: flat.obj"));
@@ -158,6 +162,12 @@ void writeBadFiles(const fs::path& d) {
                                    "init: x.yaml, iterations: 1, termination: CONVERGENCE, initial_cost: 1, final_cost: 1, "
                                    "budget: 5}\n");
   write("gains_duplicate.yaml", pid + "controller: pid\n");
+  const auto pidWithAltitudeKp = [&pid](const std::string& kp) {
+    const auto at = pid.find("altitude: {kp: ") + 15;
+    return pid.substr(0, at) + kp + pid.substr(pid.find(',', at));
+  };
+  write("gain_huge.yaml", pidWithAltitudeKp("1e300"));
+  write("gain_list.yaml", pidWithAltitudeKp("[1, 2]"));
   write("params_duplicate.yaml", params + "mass_kg: 1.0\n");
   write("params_typo.yaml", params + "mas_kg: 1.0\n");
   write("not_yaml.yaml", "{ [ : \n");
@@ -376,6 +386,13 @@ const std::vector<BadInput>& badInputs() {
       {"view_path_missing", {"view", "@S/worlds/window.yaml", "--path", "@D/none.csv", "--out", "@O"}, "--path: cannot read"},
       {"view_path_not_a_path_csv", {"view", "@S/worlds/window.yaml", "--path", "@D/nan_mesh.yaml", "--out", "@O"}, "--path"},
       {"view_path_short_row", {"view", "@S/worlds/window.yaml", "--path", "@D/short_row_path.csv", "--out", "@O"}, "line 3"},
+      {"view_path_extra_column", {"view", "@S/worlds/window.yaml", "--path", "@D/extra_column_path.csv", "--out", "@O"}, "line 3"},
+      {"view_path_trailing_garbage", {"view", "@S/worlds/window.yaml", "--path", "@D/trailing_garbage_path.csv", "--out", "@O"}, "line 3"},
+      {"view_path_header_with_time", {"view", "@S/worlds/window.yaml", "--path", "@D/spaced_header_path.csv", "--out", "@O"}, "header x_m,y_m,z_m"},
+      {"fly_gain_huge", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gain_huge.yaml", "--out", "@O"}, "altitude: field 'kp' must be in [0, 1e+06]"},
+      {"fly_gain_list", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gain_list.yaml", "--out", "@O"}, "altitude: field 'kp' is not a number"},
+      {"tune_init_gain_huge", {"tune", "--controller", "pid", "--scenario", "takeoff", "--init", "@D/gain_huge.yaml", "--out", "@O"}, "altitude: field 'kp' must be in [0, 1e+06]"},
+      {"tune_init_gain_list", {"tune", "--controller", "pid", "--scenario", "takeoff", "--init", "@D/gain_list.yaml", "--out", "@O"}, "altitude: field 'kp' is not a number"},
       {"view_no_out", {"view", "@S/worlds/window.yaml"}, "--out"},
       {"view_out_unwritable", {"view", "@S/worlds/window.yaml", "--out", "/proc/limbic/page.html"}, "--out"},
       {"plan_html_unwritable", {"plan", "@S/worlds/window.yaml", "--html", "/proc/limbic/page.html", "--out", "@O"}, "--html"},

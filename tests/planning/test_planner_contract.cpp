@@ -75,6 +75,24 @@ TEST_P(PlannerContract, AcceptsTheWorldsOwnQuery) {
   EXPECT_NO_THROW(makePlanner(GetParam())->solve(problem));
 }
 
+TEST_P(PlannerContract, AStartOnTheGoalIsTheOnePointPath) {
+  const auto world = loadWorld("window");
+  PlanningProblem problem = problemFor(world, "", 2.0);
+  problem.goal = problem.start;
+  const PlanResult result = makePlanner(GetParam())->solve(problem);
+  EXPECT_EQ(result.status, PlannerStatus::kExactSolution);
+  EXPECT_EQ(result.path, Path{problem.start});
+}
+
+TEST_P(PlannerContract, AStartInsideTheGoalRegionEndsOnTheGoal) {
+  const auto world = loadWorld("window");
+  PlanningProblem problem = problemFor(world, "", 2.0);
+  problem.goal = problem.start + Eigen::Vector3d(0.5 * problem.goal_tolerance_m, 0.0, 0.0);
+  const PlanResult result = makePlanner(GetParam())->solve(problem);
+  EXPECT_EQ(result.status, PlannerStatus::kExactSolution);
+  EXPECT_EQ(result.path, (Path{problem.start, problem.goal}));
+}
+
 TEST_P(PlannerContract, AStopRequestEndsTheSolveBeforeItsTimeLimit) {
   // The sealed goal has no path: without the stop every planner would run to its time limit
   // (or prove infeasibility); with it each reports kStopped.

@@ -25,6 +25,7 @@ endfunction()
 add_executable(clearance_dump clearance_dump.cpp)
 target_link_libraries(clearance_dump PRIVATE limbic::geometry)
 limbic_add_pytest(pytest_bindings test_bindings.py ENVIRONMENT "LIMBIC_CLEARANCE_DUMP=$<TARGET_FILE:clearance_dump>")
+limbic_add_pytest(pytest_none_arguments test_none_arguments.py)
 
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import distributed"
                 RESULT_VARIABLE _limbic_no_dask OUTPUT_QUIET ERROR_QUIET)
