@@ -8,10 +8,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 # OFF when a parent pulls it in with add_subdirectory/FetchContent (which can still turn them on).
 option(LIMBIC_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(LIMBIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
-# Sanitizer build of everything (gcc or clang): -fsanitize=address,undefined, UB is fatal.
-# Without a build type it is a Debug build compiled -O1 -g, so asserts stay active.
-option(LIMBIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# Fuzz build (clang only): the geometry library and the libFuzzer targets of tests/fuzz,
+# Sanitizer build of everything (gcc or clang): ON (address: ASan + UBSan), undefined (UBSan
+# alone) or thread (TSan); UB is fatal (cmake/LimbicSanitizers.cmake). Without a build type it
+# is a Debug build compiled -O1 -g, so asserts stay active.
+set(LIMBIC_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON (address + undefined), undefined or thread")
+# Fuzz build (clang only): the control and geometry libraries and the libFuzzer targets of tests/fuzz,
 # nothing else, with -fsanitize=fuzzer,address,undefined (see cmake/LimbicSanitizers.cmake).
 option(LIMBIC_FUZZ "Build only geometry and the libFuzzer targets (requires clang)" OFF)
 
@@ -36,6 +37,7 @@ include(LimbicInstall)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 if(LIMBIC_FUZZ)
+  add_subdirectory(control)
   add_subdirectory(geometry)
   enable_testing()
   add_subdirectory(tests/fuzz)

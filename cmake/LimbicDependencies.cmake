@@ -35,8 +35,9 @@ find_package(Python3 COMPONENTS Interpreter OPTIONAL_COMPONENTS Development.Modu
 if(Python3_Development.Module_FOUND)
   find_package(pybind11 2.6 CONFIG QUIET)
 endif()
-# Off under the sanitizers: the interpreter would need their runtime preloaded.
-if(pybind11_FOUND AND NOT LIMBIC_SANITIZE AND NOT LIMBIC_FUZZ)
+# Off under ASan and TSan: the interpreter would need their run-time library preloaded (UBSan's
+# loads with the module).
+if(pybind11_FOUND AND LIMBIC_SANITIZER MATCHES "^(undefined|)$" AND NOT LIMBIC_FUZZ)
   set(_limbic_python_default ON)
 else()
   set(_limbic_python_default OFF)

@@ -28,6 +28,11 @@ target_compile_definitions(limbic_control PRIVATE
   LIMBIC_DATA_DIR_FROM_BINDIR="${LIMBIC_DATA_DIR_FROM_BINDIR}")
 limbic_library(limbic_control control)
 
+# The fuzz build needs the loaders only.
+if(LIMBIC_FUZZ)
+  return()
+endif()
+
 # limbic::control_tuning — offline gain fitting with Ceres, the optional integration of control.
 add_library(limbic_control_tuning gain_tuning.cpp)
 add_library(limbic::control_tuning ALIAS limbic_control_tuning)

@@ -21,11 +21,15 @@ set(LIMBIC_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the bounded runs (0: ran
 set(_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 include(${_regressions}/open_findings.cmake)
 
-# limbic_add_fuzzer(<target> SEEDS <files...> [DICT <file>] [DEFINITIONS <defs...>])
+# limbic_add_fuzzer(<target> SOURCES <files...> SEEDS <files...> [LIBS <targets...>]
+#                   [DICT <file>] [DEFINITIONS <defs...>])     LIBS default: limbic::geometry
 function(limbic_add_fuzzer name)
-  cmake_parse_arguments(ARG "" "DICT" "SOURCES;SEEDS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "DICT" "SOURCES;SEEDS;LIBS;DEFINITIONS" ${ARGN})
+  if(NOT ARG_LIBS)
+    set(ARG_LIBS limbic::geometry)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE limbic::geometry)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE LIMBIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              ${ARG_DEFINITIONS})
   if(LIMBIC_FUZZ)
@@ -100,3 +104,17 @@ foreach(ext obj stl ply)
                     DICT ${CMAKE_CURRENT_SOURCE_DIR}/mesh.dict
                     DEFINITIONS LIMBIC_FUZZ_MESH_EXTENSION=".${ext}")
 endforeach()
+
+# The YAML configs of limbic::control, each through the loader every command uses.
+file(GLOB _gains CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/control/config/*_gains.yaml)
+limbic_add_fuzzer(fuzz_gains_yaml SOURCES fuzz_gains_yaml.cpp SEEDS ${_gains} LIBS limbic::control)
+limbic_add_fuzzer(fuzz_params_yaml SOURCES fuzz_params_yaml.cpp
+                  SEEDS ${PROJECT_SOURCE_DIR}/control/config/os4_params.yaml LIBS limbic::control)
+limbic_add_fuzzer(fuzz_flocking_yaml SOURCES fuzz_flocking_yaml.cpp
+                  SEEDS ${PROJECT_SOURCE_DIR}/control/config/flocking.yaml LIBS limbic::control)
+
+# The path CSV reader is a single file with no library behind it; built in directly, so the
+# fuzz build needs no planning library (and no OMPL).
+file(GLOB _paths CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/path/*.csv)
+limbic_add_fuzzer(fuzz_path_csv SOURCES fuzz_path_csv.cpp ${PROJECT_SOURCE_DIR}/planning/evaluation/path_csv.cpp
+                  SEEDS ${_paths} LIBS limbic::geometry)
