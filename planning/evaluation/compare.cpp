@@ -32,11 +32,13 @@ namespace {
 void checkConfig(const CompareConfig& config) {
   if (config.world_files.empty()) throw std::invalid_argument("compare: no world given");
   if (config.planners.empty()) throw std::invalid_argument("--planners: no planner given");
-  if (config.runs < 1) {
-    throw std::invalid_argument("--runs must be at least 1, got " + std::to_string(config.runs));
+  if (config.runs < 1 || config.runs > kMaxCompareRuns) {
+    throw std::invalid_argument("--runs must be in [1, " + std::to_string(kMaxCompareRuns) + "], got " +
+                                std::to_string(config.runs));
   }
-  if (config.jobs < 1) {
-    throw std::invalid_argument("--jobs must be at least 1, got " + std::to_string(config.jobs));
+  if (config.jobs < 1 || config.jobs > kMaxCompareJobs) {
+    throw std::invalid_argument("--jobs must be in [1, " + std::to_string(kMaxCompareJobs) + "], got " +
+                                std::to_string(config.jobs));
   }
   const std::set<std::string> unique(config.planners.begin(), config.planners.end());
   if (unique.size() != config.planners.size()) {

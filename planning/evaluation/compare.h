@@ -45,6 +45,11 @@ inline bool inShard(std::size_t position, const CompareShard& shard) {
          static_cast<std::size_t>(shard.index - 1);
 }
 
+/// Bounds of a study's size, checked before anything is allocated: more runs per case is a
+/// sweep over machines (limbic.sweep), more jobs than threads anyone has is a typo.
+inline constexpr int kMaxCompareRuns = 100'000;
+inline constexpr int kMaxCompareJobs = 1024;
+
 struct CompareConfig {
   std::vector<std::string> world_files;
   std::vector<std::string> planners;                 ///< registry names

@@ -268,8 +268,8 @@ const std::vector<BadInput>& badInputs() {
       // --- compare ---
       {"compare_unknown_planner", {"compare", "@S/worlds/window.yaml", "--planners", "rrt,nope", "--out", "@O"}, "unknown planner 'nope'"},
       {"compare_planner_twice", {"compare", "@S/worlds/window.yaml", "--planners", "rrt,rrt", "--out", "@O"}, "--planners lists a planner twice"},
-      {"compare_runs_zero", {"compare", "@S/worlds/window.yaml", "--runs", "0", "--out", "@O"}, "--runs must be at least 1"},
-      {"compare_jobs_zero", {"compare", "@S/worlds/window.yaml", "--jobs", "0", "--out", "@O"}, "--jobs must be at least 1"},
+      {"compare_runs_zero", {"compare", "@S/worlds/window.yaml", "--runs", "0", "--out", "@O"}, "--runs must be in [1, 100000]"},
+      {"compare_jobs_zero", {"compare", "@S/worlds/window.yaml", "--jobs", "0", "--out", "@O"}, "--jobs must be in [1, 1024]"},
       {"compare_time_limit_negative", {"compare", "@S/worlds/window.yaml", "--time-limit", "-1", "--out", "@O"}, "--time-limit: must be finite, > 0"},
       {"compare_time_limit_huge", {"compare", "@S/worlds/window.yaml", "--time-limit", "1e300", "--out", "@O"}, "--time-limit: must be finite, > 0 and at most 86400 s"},
       {"compare_time_limit_for_text", {"compare", "@S/worlds/window.yaml", "--time-limit-for", "rrt=soon", "--out", "@O"}, "--time-limit-for expects planner=seconds"},
@@ -410,6 +410,7 @@ const std::vector<BadInput>& badInputs() {
       {"flock_duration_too_long", {"flock", "--scenario", "2d", "--duration", "1e9", "--out", "@O"}, "--duration: at most 3600 s"},
       {"flock_agents_too_many", {"flock", "--scenario", "2d", "--agents", "2000000", "--out", "@O"}, "--agents: must be an integer in [1, 1000000]"},
       {"flock_moving_world", {"flock", "@S/worlds/moving.yaml", "--out", "@O"}, "moving.yaml: moving_obstacles"},
+      {"compare_runs_huge", {"compare", "@S/worlds/window.yaml", "--planners", "bel", "--runs", "1000000000", "--out", "@O"}, "--runs must be in [1, 100000]"},
       {"compare_shard_with_html", {"compare", "@S/worlds/window.yaml", "--planners", "bel", "--runs", "1", "--shard", "1/2", "--html", "@O/page.html", "--out", "@O"}, "--html: a shard holds only part"},
       {"merge_no_shards", {"merge", "--out", "@O"}, "shards is required"},
       {"merge_missing_shard_folder", {"merge", "@D/no_such_shard", "--out", "@O"}, "no_such_shard/shard.json: cannot read"},
