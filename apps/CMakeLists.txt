@@ -12,6 +12,8 @@ add_executable(limbic
   cmd_flock.cpp
   codesign_flight.cpp
   plotting.cpp
+  interrupts.cpp
+  output_folder.cpp
   cli_options.cpp
 )
 target_link_libraries(limbic PRIVATE

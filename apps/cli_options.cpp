@@ -91,15 +91,6 @@ CLI::Validator nonEmpty() {
                         "NOT EMPTY");
 }
 
-void prepareOutDir(const std::string& dir) {
-  if (dir.empty()) throw std::invalid_argument("--out: empty folder name");
-  try {
-    prepareOutputDir(dir);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--out: ") + e.what());
-  }
-}
-
 void reportDivergence(const std::string& command, const std::string& flight, double diverged_at_s,
                       double covered_s) {
   std::cerr << "limbic: " << command << ": " << flight << " diverged at t = " << textNumber(diverged_at_s, 2)

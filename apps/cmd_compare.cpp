@@ -5,12 +5,14 @@
 #include <iostream>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
 #include "apps/compare_report.h"
+#include "apps/output_folder.h"
 #include "apps/viewer/scene_build.h"
 #include "planning/evaluation/compare.h"
 #include "planning/evaluation/compare_shard.h"
@@ -73,7 +75,7 @@ std::string pageFile(const std::string& file, const CompareResults& results, std
 }
 
 /// Every planner's path of every run, one page per world.
-void writePages(const CompareResults& results, const std::string& file) {
+void writePages(const CompareResults& results, const std::string& file, OutputFolder& out) {
   for (std::size_t w = 0; w < results.worlds.size(); ++w) {
     const World& world = *results.worlds[w];
     Scene scene = worldScene(world, world.queries(), "compare");
@@ -82,7 +84,8 @@ void writePages(const CompareResults& results, const std::string& file) {
       if (c.world != world.name()) continue;
       scene.paths.push_back({c.planner, c.query, run.run, run.result.success(), run.result.path});
     }
-    writeScenePageReported(scene, pageFile(file, results, w));
+    const std::string page = pageFile(file, results, w);
+    out.writeFile(page, [&](const std::string& path) { out.announce(writeScenePageNoted(scene, path, page)); });
   }
 }
 
@@ -95,23 +98,26 @@ int runCompare(const CompareOptions& options) {
   if (config.shard && !options.html_file.empty())
     throw std::invalid_argument("--html: a shard holds only part of the study; write pages after limbic merge");
   const CompareStudy study(config);  // every input check happens here, before any run
-  if (!options.html_file.empty()) prepareHtmlFile(options.html_file, "--html");
-  prepareOutDir(options.out_dir);
+  OutputFolder out(options.out_dir, "--out");
+  if (!options.html_file.empty()) prepareOutputFile(options.html_file, "--html");
   const CompareResults results = study.run(terminalProgress("compare"));
   const std::string& dir = options.out_dir;
   if (config.shard) {
-    writeCompareShard(results, dir + "/" + kCompareShardFile);
-    std::cout << "shard " << options.shard << ": " << results.runs.size() << " of "
-              << study.totalRuns() << " runs in " << std::fixed << std::setprecision(2)
-              << results.wall_time_s << " s; wrote " << dir << "/" << kCompareShardFile
-              << " (combine the shards with limbic merge)\n";
+    writeCompareShard(results, out.staged(kCompareShardFile));
+    std::ostringstream line;
+    line << "shard " << options.shard << ": " << results.runs.size() << " of " << study.totalRuns()
+         << " runs in " << std::fixed << std::setprecision(2) << results.wall_time_s << " s; wrote " << dir
+         << "/" << kCompareShardFile << " (combine the shards with limbic merge)";
+    out.announce(line.str());
+    out.commit();
     return kExitOk;
   }
-  writeCompareOutputs(results, dir);
+  writeCompareOutputs(results, out.stagingDir());
   printCompareTable(results);
-  std::cout << "wrote " << dir << "/compare.csv, compare.json, runs.csv, paths.csv, *.log\n";
-  if (options.plots) writeComparePlots(results, dir);
-  if (!options.html_file.empty()) writePages(results, options.html_file);
+  out.announce("wrote " + dir + "/compare.csv, compare.json, runs.csv, paths.csv, *.log");
+  if (options.plots) writeComparePlots(results, out.stagingDir());
+  if (!options.html_file.empty()) writePages(results, options.html_file, out);
+  out.commit();
   return kExitOk;
 }
 

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "apps/viewer/scene_build.h"
 #include "control/flock_controllers.h"
 #include "control/flock_quadrotor.h"
@@ -23,6 +24,7 @@
 #include "control/flock_scenarios.h"
 #include "control/flock_simulation.h"
 #include "geometry/collision_checker.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/evaluation/output_format.h"
 #include "planning/flock_obstacles.h"
 
@@ -164,14 +166,8 @@ void requireFreeStart(const FlockScenario& s) {
   }
 }
 
-std::ofstream openCsv(const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  return out;
-}
-
 void writeTimeseries(const FlockRunResult& r, const fs::path& path) {
-  std::ofstream out = openCsv(path);
+  std::ostringstream out;
   out << "t_s,effort_m2_s4,kinetic_energy_m2_s2,components,min_distance_m,close_pairs,min_clearance_m,"
          "velocity_mismatch_mps,deviation_energy_m2,centroid_error_m,mean_vx_mps,mean_vy_mps,mean_vz_mps\n";
   for (const FlockSample& m : r.samples) {
@@ -182,10 +178,11 @@ void writeTimeseries(const FlockRunResult& r, const fs::path& path) {
     for (int k = 0; k < 3; ++k) out << ',' << csvNumber(m.mean_velocity_mps[k]);
     out << '\n';
   }
+  writeFileWhole(path.string(), out.str());
 }
 
 void writeSnapshots(const FlockRunResult& r, const fs::path& path) {
-  std::ofstream out = openCsv(path);
+  std::ostringstream out;
   out << "t_s,agent,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps\n";
   for (const FlockSnapshot& s : r.snapshots) {
     for (std::size_t i = 0; i < s.q.size(); ++i) {
@@ -195,10 +192,11 @@ void writeSnapshots(const FlockRunResult& r, const fs::path& path) {
       out << '\n';
     }
   }
+  writeFileWhole(path.string(), out.str());
 }
 
 void writeVelocities(const FlockRunResult& r, const fs::path& path) {
-  std::ofstream out = openCsv(path);
+  std::ostringstream out;
   out << "t_s,agent,vx_mps,vy_mps,vz_mps\n";
   for (std::size_t k = 0; k < r.samples.size(); ++k) {
     for (std::size_t i = 0; i < r.velocities[k].size(); ++i) {
@@ -207,6 +205,7 @@ void writeVelocities(const FlockRunResult& r, const fs::path& path) {
       out << '\n';
     }
   }
+  writeFileWhole(path.string(), out.str());
 }
 
 /// The metric a run failed on, or "" for a run that neither diverged nor collided.
@@ -286,7 +285,7 @@ int runFlock(const FlockOptions& options) {
     controllers.push_back(makeFlockController(name, config.controllers(), scenario.params, config.source + ": controllers"));
   }
   requireFreeStart(scenario);
-  if (options.html_given) prepareHtmlFile(options.html_file, "--html");
+
   // --agent-model quadrotor: the OS4 model under the agents' PID cascade (flockAgentGains), one
   // per agent, its controller at the flock's rate.
   const QuadrotorParams os4 = loadQuadrotorParams(yaml_fields::defaultConfigPath("os4_params.yaml"));
@@ -296,9 +295,10 @@ int runFlock(const FlockOptions& options) {
   agent_config.physics_rate_hz = 10.0 * agent_config.control_rate_hz;
   agent_config.seed = scenario.seed;
   validateRates(agent_config);
-  prepareOutDir(options.out_dir);
-  const fs::path dir = fs::path(options.out_dir) / scenario.name;
-  fs::create_directories(dir);
+  // A flock run owns its scenario's folder: runs of other scenarios may share --out.
+  OutputFolder out((fs::path(options.out_dir) / scenario.name).string(), "--out");
+  if (options.html_given) prepareOutputFile(options.html_file, "--html");
+  const fs::path dir = out.stagingDir();
 
   nlohmann::json summary = {{"scenario", scenario.name},
                             {"agents", scenario.agents},
@@ -336,7 +336,7 @@ int runFlock(const FlockOptions& options) {
                       run_options);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const fs::path run_dir = dir / controller->name();
-    fs::create_directories(run_dir);
+    createFolderForOutputs(run_dir.string());
     writeTimeseries(result, run_dir / "timeseries.csv");
     writeSnapshots(result, run_dir / "snapshots.csv");
     if (options.velocities) writeVelocities(result, run_dir / "velocities.csv");
@@ -353,10 +353,13 @@ int runFlock(const FlockOptions& options) {
       exit_code = kExitTaskFailed;
     }
   }
-  std::ofstream out(dir / "summary.json");
-  if (!out) throw std::runtime_error("cannot write " + (dir / "summary.json").string());
-  out << summary.dump(2) << "\n";
-  if (options.html_given) writeScenePageReported(flockScene(options, scenario, std::move(flocks)), options.html_file);
+  writeFileWhole((dir / "summary.json").string(), summary.dump(2) + "\n");
+  if (options.html_given) {
+    const Scene scene = flockScene(options, scenario, std::move(flocks));
+    out.writeFile(options.html_file,
+                  [&](const std::string& path) { out.announce(writeScenePageNoted(scene, path, options.html_file)); });
+  }
+  out.commit();
   return exit_code;
 }
 

@@ -14,12 +14,14 @@
 
 #include "apps/codesign_flight.h"
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "apps/plotting.h"
 #include "apps/viewer/scene_build.h"
 #include "control/controller.h"
 #include "control/scenario.h"
 #include "control/yaml_fields.h"
 #include "planning/codesign.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/evaluation/output_format.h"
 
 namespace limbic::app {
@@ -70,13 +72,14 @@ std::string htmlFile(const FlyOptions& options, bool codesign) {
 }
 
 /// The scenario flights' page: no world, so the bounds are the flights' own.
-void writeScenarioPage(std::vector<SceneFlight> flights, const std::string& title, const std::string& file) {
+void writeScenarioPage(std::vector<SceneFlight> flights, const std::string& title, const std::string& file,
+                       OutputFolder& out) {
   Scene scene;
   scene.kind = "scenario";
   scene.title = title;
   scene.flights = std::move(flights);
   scene.bounds = flightBounds(scene.flights);
-  writeScenePageReported(scene, file);
+  out.writeFile(file, [&](const std::string& path) { out.announce(writeScenePageNoted(scene, path, file)); });
 }
 
 /// A controller as flown: `bel+warm` is BELBIC after one training flight (the square), which
@@ -240,15 +243,8 @@ nlohmann::json conditionsJson(const Scenario& s) {
           {"plant_factors", plantFactorsJson(s.plant_scaling)}};
 }
 
-void createRunDir(const fs::path& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw std::invalid_argument("--out: cannot create " + dir.string() + " (" + error.message() + ")");
-}
-
 void writeTrajectoryCsv(const FlightResult& result, const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  std::ostringstream out;
   out << "time_s,ref_x_m,ref_y_m,ref_z_m,ref_vx_mps,ref_vy_mps,ref_vz_mps,ref_yaw_rad,"
          "x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,p_radps,q_radps,r_radps,"
          "omega1_radps,omega2_radps,omega3_radps,omega4_radps,u1_n,u2_nm,u3_nm,u4_nm,"
@@ -264,6 +260,7 @@ void writeTrajectoryCsv(const FlightResult& result, const fs::path& path) {
     for (int i = 0; i < 4; ++i) out << ',' << s.rotor_speed_command[i];
     out << '\n';
   }
+  writeFileWhole(path.string(), out.str());
 }
 
 nlohmann::json summaryJson(const FlightResult& result) {
@@ -292,18 +289,12 @@ nlohmann::json summaryJson(const FlightResult& result) {
           {"flight_time_s", jsonNumber(m.flight_time_s)}};
 }
 
-void writeJson(const nlohmann::json& json, const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << json.dump(2) << "\n";
-}
+void writeJson(const nlohmann::json& json, const fs::path& path) { writeFileWhole(path.string(), json.dump(2) + "\n"); }
 
 /// table.md, table.csv and table.json: one row per (scenario, controller) run.
 void writeComparisonTable(const std::vector<FlightResult>& results, const fs::path& dir) {
   nlohmann::json rows = nlohmann::json::array();
-  std::ofstream csv(dir / "table.csv");
-  std::ofstream md(dir / "table.md");
-  if (!csv || !md) throw std::runtime_error("cannot write the comparison table in " + dir.string());
+  std::ostringstream csv, md;
   csv << "scenario,controller,stable,diverged,diverged_at_s,rmse_position_m,max_position_error_m,max_attitude_deg,"
          "max_tilt_deg,overshoot_m,settling_time_s,steady_offset_m,control_effort,effort_deviation_u1_n2s,"
          "effort_deviation_u2_n2m2s,effort_deviation_u3_n2m2s,effort_deviation_u4_n2m2s,rotor_saturation_s,"
@@ -331,6 +322,8 @@ void writeComparisonTable(const std::vector<FlightResult>& results, const fs::pa
        << textNumber(m.effort_deviation.tail<3>().sum(), 4) << " | " << textNumber(m.rotor_saturation_s, 2) << " | "
        << m.learning_rate_violations << " | " << textNumber(m.energy_j, 1) << " |\n";
   }
+  writeFileWhole((dir / "table.csv").string(), csv.str());
+  writeFileWhole((dir / "table.md").string(), md.str());
   writeJson(withProvenance({{"rows", rows}}), dir / "table.json");
 }
 
@@ -374,10 +367,10 @@ int runFly(const FlyOptions& options) {
   std::vector<Scenario> scenarios = requestedScenarios(options.scenario, nominal, options.seed);
   for (Scenario& scenario : scenarios) applyConditions(options, scenario);
 
-  const fs::path out_dir(options.out_dir);
+  OutputFolder out(options.out_dir, "--out");
+  const fs::path out_dir(out.stagingDir());
   const std::string html_file = htmlFile(options, false);
-  if (!html_file.empty()) prepareHtmlFile(html_file, "--html");
-  prepareOutDir(options.out_dir);
+  if (!html_file.empty()) prepareOutputFile(html_file, "--html");
   std::vector<SceneFlight> scene_flights;
   const bool flat = scenarios.size() == 1 && flown.size() == 1;
   std::vector<FlightResult> results;
@@ -389,7 +382,7 @@ int runFly(const FlyOptions& options) {
       FlightResult result = runScenario(scenario, *c.controller, nominal, run);
       result.controller = c.label;
       const fs::path run_dir = flat ? out_dir : scenario_dir / c.label;
-      createRunDir(run_dir);
+      createFolderForOutputs(run_dir.string());
       writeTrajectoryCsv(result, run_dir / "trajectory.csv");
       nlohmann::json summary = summaryJson(result);
       summary["conditions"] = conditionsJson(scenario);
@@ -407,13 +400,14 @@ int runFly(const FlyOptions& options) {
       result.log.clear();
       results.push_back(std::move(result));
     }
-    if (options.plots) runPlotScript("plot_flight.py", plot_args);
+    if (options.plots) runPlotScript("plot_flight.py", plot_args, scenario_dir.string());
   }
-  if (!html_file.empty()) writeScenarioPage(std::move(scene_flights), "scenario " + options.scenario, html_file);
+  if (!html_file.empty()) writeScenarioPage(std::move(scene_flights), "scenario " + options.scenario, html_file, out);
   if (results.size() > 1) {
     writeComparisonTable(results, out_dir);
-    std::cout << "comparison table: " << (out_dir / "table.md").string() << "\n";
+    out.announce("comparison table: " + (fs::path(options.out_dir) / "table.md").string());
   }
+  out.commit();
   bool all_stable = true;
   for (const FlightResult& r : results) all_stable = all_stable && r.metrics.stable;
   return all_stable ? kExitOk : kExitTaskFailed;

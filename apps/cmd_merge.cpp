@@ -8,6 +8,7 @@
 
 #include "apps/commands.h"
 #include "apps/compare_report.h"
+#include "apps/output_folder.h"
 #include "planning/evaluation/compare.h"
 #include "planning/evaluation/compare_shard.h"
 
@@ -30,13 +31,13 @@ int runMerge(const MergeOptions& options) {
   std::vector<std::string> files;
   for (const std::string& dir : options.shard_dirs) files.push_back(shardFile(dir));
   const CompareResults results = mergeCompareShards(files);  // every check before any output
-  prepareOutDir(options.out_dir);
-  const std::string& dir = options.out_dir;
-  writeCompareOutputs(results, dir);
+  OutputFolder out(options.out_dir, "--out");
+  writeCompareOutputs(results, out.stagingDir());
   printCompareTable(results);
-  std::cout << "merged " << files.size() << " shards; wrote " << dir
-            << "/compare.csv, compare.json, runs.csv, paths.csv, *.log\n";
-  if (options.plots) writeComparePlots(results, dir);
+  out.announce("merged " + std::to_string(files.size()) + " shards; wrote " + options.out_dir +
+               "/compare.csv, compare.json, runs.csv, paths.csv, *.log");
+  if (options.plots) writeComparePlots(results, out.stagingDir());
+  out.commit();
   return kExitOk;
 }
 

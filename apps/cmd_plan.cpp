@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "apps/plotting.h"
 #include "apps/viewer/scene_build.h"
 #include "geometry/collision_checker.h"
@@ -144,14 +145,14 @@ void writePlot(const std::shared_ptr<const World>& world, const Query& query,
   writeObstacleSlicesCsv(dir + "/obstacles.csv", {{world, query.name, query.start}});
   runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
                                   dir + "/path.csv", "--world", world->name(), "--query",
-                                  query.name, "--planner", planner, "--out-dir", dir});
+                                  query.name, "--planner", planner, "--out-dir", dir}, dir);
 }
 
 void writePage(const World& world, const Query& query, const PlanSummary& summary,
-               const std::string& html_file) {
+               const std::string& html_file, OutputFolder& out) {
   Scene scene = worldScene(world, {query}, "plan");
   scene.paths.push_back({summary.planner, query.name, 0, summary.result.success(), summary.result.path});
-  writeScenePageReported(scene, html_file);
+  out.writeFile(html_file, [&](const std::string& path) { out.announce(writeScenePageNoted(scene, path, html_file)); });
 }
 
 int runPlan(const PlanOptions& options) {
@@ -160,19 +161,19 @@ int runPlan(const PlanOptions& options) {
   const PlanningProblem problem = makeProblem(world, query, options);
   const PlannerParams params = plannerParams(options);
   std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
-  if (!options.html_file.empty()) prepareHtmlFile(options.html_file, "--html");
-  prepareOutDir(options.out_dir);
+  OutputFolder out(options.out_dir, "--out");
+  if (!options.html_file.empty()) prepareOutputFile(options.html_file, "--html");
 
   PlanSummary summary{world->name(), query.name, planner->name(), planner->params(),
                       planner->solve(problem), {}};
   summary.metrics = measurePath(*problem.checker, summary.result.path);
 
-  const std::string& dir = options.out_dir;
-  writePathCsv(dir + "/path.csv", summary.result.path);
-  writePlanSummaryJson(dir + "/summary.json", summary);
-  printSummary(summary, dir);
-  if (options.plots) writePlot(world, query, planner->name(), dir);
-  if (!options.html_file.empty()) writePage(*world, query, summary, options.html_file);
+  writePathCsv(out.staged("path.csv"), summary.result.path);
+  writePlanSummaryJson(out.staged("summary.json"), summary);
+  if (options.plots) writePlot(world, query, planner->name(), out.stagingDir());
+  if (!options.html_file.empty()) writePage(*world, query, summary, options.html_file, out);
+  out.commit();
+  printSummary(summary, options.out_dir);
   return summary.result.success() ? kExitOk : kExitTaskFailed;
 }
 

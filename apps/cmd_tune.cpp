@@ -14,8 +14,10 @@
 
 #include "apps/codesign_flight.h"
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "control/gain_tuning.h"
 #include "control/yaml_fields.h"
+#include "planning/evaluation/output_file.h"
 
 namespace limbic::app {
 
@@ -78,18 +80,6 @@ std::vector<Scenario> tuningScenarios(const std::vector<std::string>& names, con
   return scenarios;
 }
 
-/// Checks that `path` can be written without writing it: an existing file is opened for
-/// appending (which leaves it as it is), a new one is created and removed again.
-void requireWritableFile(const std::string& path, const std::string& flag) {
-  namespace fs = std::filesystem;
-  if (path.empty()) throw std::invalid_argument(flag + ": empty file name");
-  std::error_code error;
-  if (fs::is_directory(path, error)) throw std::invalid_argument(flag + ": " + path + " is a directory");
-  const bool existed = fs::exists(path, error);
-  if (!std::ofstream(path, std::ios::app)) throw std::invalid_argument(flag + ": cannot write " + path);
-  if (!existed) fs::remove(path, error);
-}
-
 /// The numeric flags, with the ranges the solver needs, before anything is flown.
 void validateNumbers(const TuneOptions& o) {
   if (o.max_iterations < 1) throw std::invalid_argument("--max-iterations: must be >= 1");
@@ -125,11 +115,10 @@ FitRecord fitRecord(const GainTuningResult& r, const TuneOptions& o) {
 }
 
 /// The fitted gains under a header saying how they were made. The starting file's YAML with the
-/// tuned fields replaced, so untouched fields keep their text (saveControllerGains would write
+/// tuned fields replaced, so untouched fields keep their text (controllerGainsYaml would write
 /// them back from the controller, e.g. max_tilt_deg through radians) and the header survives.
 void writeGainsFile(const GainTuningResult& r, const TuneOptions& o) {
-  std::ofstream out(o.out_file);
-  if (!out) throw std::invalid_argument(o.out_file + ": cannot write gains file");
+  std::ostringstream out;
   out << std::setprecision(6) << "# " << o.controller << " gains fitted by Ceres (limbic tune: bounded Levenberg-Marquardt,\n"
       << "# central differences of the simulated flights) on " << joined(o.scenarios) << ": cost " << r.initial.cost
       << " -> " << r.final.cost << ", RMSE " << r.initial.rmse_m << " -> " << r.final.rmse_m << " m, "
@@ -139,6 +128,7 @@ void writeGainsFile(const GainTuningResult& r, const TuneOptions& o) {
   YAML::Node gains = YAML::Clone(r.final_gains.gains);
   gains["fit"] = fitRecord(r, o).toYaml();
   out << gains << "\n";
+  writeLoneFile(o.out_file, [&](const std::string& file) { writeFileWhole(file, out.str()); });
 }
 
 nlohmann::json gainsJson(const std::vector<TunableGain>& tunables, const std::vector<double>& values) {
@@ -181,9 +171,8 @@ void writeReport(const GainTuningResult& r, const TuneOptions& o) {
                                  {"final_gains", gainsJson(r.tunables, r.final_values)},
                                  {"initial_flights", evaluationJson(r.initial)},
                                  {"final_flights", evaluationJson(r.final)}};
-  std::ofstream out(o.report_file);
-  if (!out) throw std::invalid_argument(o.report_file + ": cannot write report");
-  out << withProvenance(report).dump(2) << "\n";
+  const std::string text = withProvenance(report).dump(2) + "\n";
+  writeLoneFile(o.report_file, [&](const std::string& file) { writeFileWhole(file, text); });
 }
 
 void printResult(const GainTuningResult& r) {
@@ -219,8 +208,8 @@ int runTune(TuneOptions options) {
   // CLI11 would split "a,,b" and drop the empty item, so the lists arrive unsplit.
   options.scenarios = distinctNames(joined(options.scenarios), "--scenario");
   if (!options.fixed_gains.empty()) options.fixed_gains = distinctNames(joined(options.fixed_gains), "--fix");
-  if (!options.out_file.empty()) requireWritableFile(options.out_file, "--out");
-  if (!options.report_file.empty()) requireWritableFile(options.report_file, "--report");
+  if (!options.out_file.empty()) prepareOutputFile(options.out_file, "--out");
+  if (!options.report_file.empty()) prepareOutputFile(options.report_file, "--report");
   if (!options.out_file.empty() && options.out_file == options.report_file)
     throw std::invalid_argument("--report: the same file as --out");
   const QuadrotorParams nominal = loadQuadrotorParams(

@@ -1,11 +1,13 @@
 // `limbic view WORLD`: the world (and optionally paths from CSV files) as one 3-D HTML page.
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "apps/viewer/scene_build.h"
 
 namespace limbic::app {
@@ -28,8 +30,9 @@ int runView(const ViewOptions& options) {
     scene.paths.push_back({name, queries.empty() ? "" : queries.front().name, 0, true,
                            readPathCsv(file, "--path")});
   }
-  prepareHtmlFile(options.out_file, "--out");
-  writeScenePageReported(scene, options.out_file);
+  prepareOutputFile(options.out_file, "--out");
+  writeLoneFile(options.out_file,
+                [&](const std::string& file) { std::cout << writeScenePageNoted(scene, file, file) << "\n"; });
   return kExitOk;
 }
 

@@ -10,8 +10,10 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "geometry/collision_checker.h"
 #include "geometry/world.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/evaluation/output_format.h"
 
 namespace limbic::app {
@@ -141,14 +143,14 @@ void printText(const World& world, const std::vector<QueryStatus>& queries) {
 
 /// One row per triangle: its three corners in the world frame at time t_s.
 void writeTrianglesCsv(const World& world, double t_s, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw std::invalid_argument("--triangles-csv: cannot write '" + path + "'");
+  std::ostringstream out;
   out << "x0_m,y0_m,z0_m,x1_m,y1_m,z1_m,x2_m,y2_m,z2_m\n" << std::setprecision(9);
   const std::vector<Eigen::Vector3d> corners = world.obstacleTriangles(t_s);
   for (std::size_t i = 0; i < corners.size(); ++i) {
     const Eigen::Vector3d& c = corners[i];
     out << c.x() << ',' << c.y() << ',' << c.z() << (i % 3 == 2 ? '\n' : ',');
   }
+  writeLoneFile(path, [&](const std::string& file) { writeFileWhole(file, out.str()); });
 }
 
 }  // namespace
@@ -169,6 +171,7 @@ void addWorldCommand(CLI::App& root, int& exit_code) {
       throw std::invalid_argument("--time: must be a finite number of seconds");
     }
     const std::shared_ptr<const World> world = loadWorld(*file);
+    if (!triangles_csv->empty()) prepareOutputFile(*triangles_csv, "--triangles-csv");
     if (!triangles_csv->empty()) writeTrianglesCsv(*world, *time_s, *triangles_csv);
     const std::vector<QueryStatus> queries = queryStatuses(world);
     if (*json) {

@@ -4,16 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "apps/commands.h"
+#include "apps/output_folder.h"
 #include "apps/plotting.h"
 #include "apps/viewer/scene_build.h"
 #include "planning/codesign.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/evaluation/plan_output.h"
 
 namespace limbic::app {
@@ -29,8 +30,7 @@ const Query& requestedQuery(const World& world, const std::string& name) {
 double flightTime_s(const CoDesignResult& r) { return r.log.empty() ? 0.0 : r.log.back().time_s; }
 
 void writeFlightCsv(const CoDesignResult& result, const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file);
+  std::ostringstream out;
   out << "time_s,waypoint_x_m,waypoint_y_m,waypoint_z_m,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"
          "u1_n,u2_nm,u3_nm,u4_nm\n"
       << std::setprecision(7);
@@ -42,6 +42,7 @@ void writeFlightCsv(const CoDesignResult& result, const std::string& file) {
     for (int i = 0; i < 4; ++i) out << ',' << s.desired_input[i];
     out << '\n';
   }
+  writeFileWhole(file, out.str());
 }
 
 nlohmann::json summaryJson(const World& world, const Query& query, const CoDesignResult& r,
@@ -120,14 +121,14 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
   const auto world = World::load(request.world_file);
   const Query& query = requestedQuery(*world, request.query);
   const double radius_m = query.robot_radius_m.value_or(world->defaultRobotRadius());
-  prepareOutDir(request.out_dir);  // first: the default page lies in it
-  if (!request.html_file.empty()) prepareHtmlFile(request.html_file, "--html");
+  OutputFolder out(request.out_dir, "--out");  // first: the default page lies in it
+  if (!request.html_file.empty()) prepareOutputFile(request.html_file, "--html");
   const CollisionChecker body_checker(world, RobotBody::sphere(radius_m));
   Scene scene = worldScene(*world, {query}, "codesign");
 
+  const std::string& dir = out.stagingDir();
   nlohmann::json summaries = nlohmann::json::array();
-  std::vector<std::string> plot_args = {"--obstacles", request.out_dir + "/obstacles.csv",
-                                        "--out-dir", request.out_dir, "--title",
+  std::vector<std::string> plot_args = {"--obstacles", dir + "/obstacles.csv", "--out-dir", dir, "--title",
                                         world->name() + " / " + query.name};
   bool all_succeeded = true;
   CoDesignOptions options;
@@ -141,28 +142,28 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
       reportDivergence("fly", world->name() + "/" + query.name + "/" + result.controller, result.diverged_at_s,
                        flightTime_s(result));
     }
-    const std::string flight_csv = request.out_dir + "/flight_" + result.controller + ".csv";
+    const std::string flight_csv = dir + "/flight_" + result.controller + ".csv";
     writeFlightCsv(result, flight_csv);
-    writePathCsv(request.out_dir + "/planned_" + result.controller + ".csv", result.planned);
+    writePathCsv(dir + "/planned_" + result.controller + ".csv", result.planned);
     summaries.push_back(summaryJson(*world, query, result, options));
     plot_args.push_back(result.controller + "=" + flight_csv);
     printSummaryLine(result);
     scene.flights.push_back(coDesignSceneFlight(result, body_checker));
     all_succeeded = all_succeeded && result.success;
   }
-  const std::string summary_file = request.out_dir + "/summary.json";
-  std::ofstream summary(summary_file);
-  if (!(summary << withProvenance({{"flights", summaries}}).dump(2) << "\n")) throw std::runtime_error("cannot write " + summary_file);
+  writeFileWhole(dir + "/summary.json", withProvenance({{"flights", summaries}}).dump(2) + "\n");
   if (request.plots) {
-    writeObstacleSlicesCsv(request.out_dir + "/obstacles.csv", {{world, query.name, query.start}});
-    runPlotScript("plot_codesign.py", plot_args);
+    writeObstacleSlicesCsv(dir + "/obstacles.csv", {{world, query.name, query.start}});
+    runPlotScript("plot_codesign.py", plot_args, dir);
   }
-  std::cout << "wrote " << request.out_dir << "/{summary.json, flight_*.csv, planned_*.csv"
-            << (request.plots ? ", codesign.png" : "") << "}\n";
+  out.announce("wrote " + request.out_dir + "/{summary.json, flight_*.csv, planned_*.csv" +
+               (request.plots ? ", codesign.png" : "") + "}");
   if (!request.html_file.empty()) {
     animateMovingObstacles(scene, *world);
-    writeScenePageReported(scene, request.html_file);
+    out.writeFile(request.html_file,
+                  [&](const std::string& path) { out.announce(writeScenePageNoted(scene, path, request.html_file)); });
   }
+  out.commit();
   return all_succeeded ? kExitOk : kExitTaskFailed;
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 /// \file
 /// Each subcommand lives in its own cmd_*.cpp and registers itself on the root app.
-/// Exit codes (documented in README.md): 0 success, 1 internal error, 2 bad input,
-/// 3 the task ran but failed (no path found, flight unstable or collided, regression).
+/// Exit codes (documented in README.md): 0 success, 1 internal error, 2 bad input (an --out
+/// folder another run holds included), 3 the task ran but failed (no path found, flight
+/// unstable or collided, regression, an output that could not be written: limbic::WriteError),
+/// 128 + the signal for SIGINT/SIGTERM (apps/interrupts.h).
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -24,7 +26,8 @@ inline constexpr int kExitTaskFailed = 3;
 
 /// Each add*Command registers a subcommand whose callback does the work and stores the
 /// process exit code in `exit_code`. A callback may throw std::invalid_argument for bad input
-/// (exit 2); any other exception is an internal error (exit 1).
+/// (exit 2) and limbic::WriteError for a failed write (exit 3); any other exception is an
+/// internal error (exit 1).
 void addWorldCommand(CLI::App& root, int& exit_code);
 void addPlanCommand(CLI::App& root, int& exit_code);
 void addCompareCommand(CLI::App& root, int& exit_code);
@@ -61,10 +64,6 @@ std::vector<std::string> distinctNames(const std::string& list, const std::strin
 
 /// CLI11 check for a file or folder flag: an empty value would silently mean "not given".
 CLI::Validator nonEmpty();
-
-/// Creates the --out folder `dir` and checks that it is writable; throws std::invalid_argument
-/// "--out: ..." otherwise.
-void prepareOutDir(const std::string& dir);
 
 /// The one stderr line of a diverged flight: "limbic: <command>: <flight> diverged at t = ...".
 void reportDivergence(const std::string& command, const std::string& flight, double diverged_at_s,

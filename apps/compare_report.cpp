@@ -89,9 +89,9 @@ void writeComparePlots(const CompareResults& results, const std::string& dir) {
   }
   writeObstacleSlicesCsv(dir + "/obstacles.csv", slices);
   runPlotScript("plot_paths.py", {"--obstacles", dir + "/obstacles.csv", "--paths",
-                                  dir + "/paths.csv", "--out-dir", dir});
-  runPlotScript("plot_compare.py", {"--runs", dir + "/runs.csv", "--out-dir", dir});
-  runPlotScript("plot_pareto.py", {"--runs", dir + "/runs.csv", "--out-dir", dir});
+                                  dir + "/paths.csv", "--out-dir", dir}, dir);
+  runPlotScript("plot_compare.py", {"--runs", dir + "/runs.csv", "--out-dir", dir}, dir);
+  runPlotScript("plot_pareto.py", {"--runs", dir + "/runs.csv", "--out-dir", dir}, dir);
 }
 
 

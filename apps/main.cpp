@@ -5,6 +5,8 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "apps/interrupts.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/ompl_console.h"
 
 namespace {
@@ -26,6 +28,7 @@ void requireKnownCommand(const CLI::App& root, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace limbic::app;
+  handleInterruptsOnOwnThread();
   // OMPL's console is process-wide and the library leaves it alone; the command line keeps
   // stderr for its own one-line diagnostics (a failed plan is reported by its status).
   limbic::setOmplLogLevel(limbic::OmplLogLevel::kNone);
@@ -60,6 +63,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "limbic: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const limbic::WriteError& e) {
+    std::cerr << "limbic: error: " << e.what() << "\n";
+    return kExitTaskFailed;
   } catch (const std::exception& e) {
     std::cerr << "limbic: internal error: " << e.what() << "\n";
     return kExitInternalError;

@@ -1,8 +1,13 @@
 #include "apps/plotting.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -10,7 +15,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "apps/interrupts.h"
 #include "control/data_dir.h"
+
+extern char** environ;
 
 namespace limbic::app {
 
@@ -18,14 +26,6 @@ namespace {
 
 // The scripts exit with this code when matplotlib cannot be imported.
 constexpr int kScriptExitNoMatplotlib = 3;
-// sh's exit code for a command it cannot find or execute.
-constexpr int kShellCannotRun = 127;
-
-std::string shellQuoted(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 std::string python() {
   const char* from_env = std::getenv("LIMBIC_PYTHON");
@@ -50,9 +50,81 @@ std::filesystem::path stderrFile() {
   return name;
 }
 
+/// Starts `argv` with stderr to `err` (when given), in a process group of its own with no signal
+/// blocked, registered for an interrupt to stop; returns the pid or -errno.
+pid_t spawnScript(const std::vector<std::string>& argv, const std::filesystem::path& err) {
+  std::vector<char*> pointers;
+  for (const std::string& arg : argv) pointers.push_back(const_cast<char*>(arg.c_str()));
+  pointers.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!err.empty()) posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_TRUNC, 0);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, interrupts;
+  sigemptyset(&none);
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &interrupts);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+  pid_t pid = 0;
+  const SignalsDeferred deferred;  // started and registered, or not started
+  const int error = posix_spawnp(&pid, pointers.front(), &actions, &attributes, pointers.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) return -error;
+  setPlotProcessToStop(pid);
+  return pid;
+}
+
+/// The script's exit status as waitpid reports it.
+int waitForScript(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  setPlotProcessToStop(0);
+  return status;
+}
+
+std::string readAndRemove(const std::filesystem::path& file) {
+  if (file.empty()) return "";
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::error_code ignored;
+  std::filesystem::remove(file, ignored);
+  return text.str();
+}
+
+std::vector<std::filesystem::path> filesIn(const std::string& dir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) files.push_back(entry.path());
+  return files;
+}
+
+/// A failed script may have left a half-written image: what it added to `dir` goes.
+void removeAddedFiles(const std::string& dir, const std::vector<std::filesystem::path>& before) {
+  for (const std::filesystem::path& file : filesIn(dir)) {
+    std::error_code ignored;
+    if (std::find(before.begin(), before.end(), file) == before.end()) std::filesystem::remove(file, ignored);
+  }
+}
+
+std::string failureReason(pid_t spawned, int status) {
+  if (spawned < 0) return " could not be started: " + std::error_code(-spawned, std::generic_category()).message();
+  if (WIFSIGNALED(status)) return " was killed by signal " + std::to_string(WTERMSIG(status));
+  const int code = WEXITSTATUS(status);
+  if (code == kScriptExitNoMatplotlib) return " exited with status 3: matplotlib is not installed";
+  return " exited with status " + std::to_string(code);
+}
+
 }  // namespace
 
-bool runPlotScript(const std::string& script, const std::vector<std::string>& args) {
+bool runPlotScript(const std::string& script, const std::vector<std::string>& args, const std::string& out_dir) {
   const std::string interpreter = python();
   if (interpreter.empty()) {
     return skipped("limbic was configured without a Python 3 interpreter; set LIMBIC_PYTHON, " + script);
@@ -63,38 +135,20 @@ bool runPlotScript(const std::string& script, const std::vector<std::string>& ar
   } catch (const std::exception& e) {
     return skipped(std::string(e.what()) + ", " + script);
   }
-  std::string command = shellQuoted(interpreter) + " " + shellQuoted(path);
-  for (const std::string& arg : args) command += " " + shellQuoted(arg);
+  std::vector<std::string> argv = {interpreter, path};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const std::vector<std::filesystem::path> before = filesIn(out_dir);
   const std::filesystem::path err = stderrFile();
-  if (!err.empty()) command += " 2> " + shellQuoted(err.string());
-  const int status = std::system(command.c_str());
+  const pid_t pid = spawnScript(argv, err);
+  const int status = pid > 0 ? waitForScript(pid) : 0;
+  const std::string script_stderr = readAndRemove(err);
+  if (pid > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
 
-  std::string script_stderr;
-  if (!err.empty()) {
-    std::ifstream in(err);
-    std::ostringstream text;
-    text << in.rdbuf();
-    script_stderr = text.str();
-    std::error_code ignored;
-    std::filesystem::remove(err, ignored);
-  }
-  if (status == 0) return true;
-
+  removeAddedFiles(out_dir, before);
   std::istringstream lines(script_stderr);
   for (std::string line; std::getline(lines, line);) std::cerr << "limbic: " << script << ": " << line << "\n";
-  const bool exited = status != -1 && WIFEXITED(status);
-  const int code = exited ? WEXITSTATUS(status) : -1;
-  std::string why = path + " under " + interpreter;
-  if (!exited) {
-    why += (status != -1 && WIFSIGNALED(status)) ? " was killed by signal " + std::to_string(WTERMSIG(status))
-                                                 : " could not be started";
-  } else if (code == kScriptExitNoMatplotlib) {
-    why += " exited with status 3: matplotlib is not installed for " + interpreter;
-  } else if (code == kShellCannotRun) {
-    why += " exited with status 127: cannot run " + interpreter;
-  } else {
-    why += " exited with status " + std::to_string(code);
-  }
+  std::string why = path + " under " + interpreter + failureReason(pid, status);
+  if (pid > 0 && WIFEXITED(status) && WEXITSTATUS(status) == kScriptExitNoMatplotlib) why += " for " + interpreter;
   return skipped(why);
 }
 

@@ -1,6 +1,5 @@
 #include "control/controller.h"
 
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
@@ -124,12 +123,12 @@ std::unique_ptr<Controller> makeController(const ControllerGains& gains, const Q
   return makeController(gains.controller, gains.gains, nominal, gains.source);
 }
 
-void saveControllerGains(const Controller& controller, const std::string& path) {
+std::string controllerGainsYaml(const Controller& controller) {
   YAML::Node root = controller.gainsYaml();
   root["controller"] = controller.name();
-  std::ofstream out(path);
-  if (!out) throw std::invalid_argument(path + ": cannot write gains file");
-  out << root << "\n";
+  YAML::Emitter text;
+  text << root;
+  return std::string(text.c_str()) + "\n";
 }
 
 }  // namespace limbic

@@ -6,8 +6,8 @@
 /// file and one line in controller.cpp.
 ///
 /// Gains files (control/config/*_gains.yaml) are YAML maps with `controller: <name>` and the
-/// sections that controller documents; `loadControllerGains` / `saveControllerGains` read and
-/// write them, so a tuner can refit a file in place.
+/// sections that controller documents; `loadControllerGains` reads them and `controllerGainsYaml`
+/// gives their text, so a tuner can refit a file in place (the command line writes the file).
 
 #include <yaml-cpp/yaml.h>
 
@@ -95,7 +95,7 @@ ControllerGains loadControllerGains(const std::string& path);
 ControllerGains defaultControllerGains(const std::string& name);
 /// Builds the controller a gains file describes.
 std::unique_ptr<Controller> makeController(const ControllerGains& gains, const QuadrotorParams& nominal);
-/// Writes `controller`'s gains in the schema `loadControllerGains` reads.
-void saveControllerGains(const Controller& controller, const std::string& path);
+/// `controller`'s gains as the text of a gains file, in the schema `loadControllerGains` reads.
+std::string controllerGainsYaml(const Controller& controller);
 
 }  // namespace limbic

@@ -19,6 +19,7 @@ add_library(limbic_planning
   #     comparison, benchmark logs, regression suite); no planner depends on it ---
   evaluation/path_metrics.cpp
   evaluation/output_format.cpp
+  evaluation/output_file.cpp
   evaluation/plan_output.cpp
   evaluation/benchmark_log.cpp
   evaluation/compare.cpp

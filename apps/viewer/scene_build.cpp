@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -182,20 +181,11 @@ std::vector<Eigen::Vector3d> readPathCsv(const std::string& file, const std::str
   return points;
 }
 
-void prepareHtmlFile(const std::string& file, const std::string& flag) {
-  if (file.empty()) throw std::invalid_argument(flag + ": empty file name");
-  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
-  std::error_code error;
-  if (!parent.empty()) std::filesystem::create_directories(parent, error);
-  if (error) throw std::invalid_argument(flag + ": cannot create " + parent.string() + " (" + error.message() + ")");
-  if (!std::ofstream(file, std::ios::app)) throw std::invalid_argument(flag + ": cannot write " + file);
-}
-
-void writeScenePageReported(const Scene& scene, const std::string& html_path) {
+std::string writeScenePageNoted(const Scene& scene, const std::string& html_path, const std::string& shown_path) {
   const SceneCounts c = writeScenePage(scene, html_path);
-  std::cout << "wrote " << html_path << ": " << c.triangles << " triangles, " << c.paths
-            << " paths, " << c.samples << " samples, " << c.animated << " animated"
-            << (c.agents > 0 ? ", " + std::to_string(c.agents) + " agents" : "") << "\n";
+  return "wrote " + shown_path + ": " + std::to_string(c.triangles) + " triangles, " + std::to_string(c.paths) +
+         " paths, " + std::to_string(c.samples) + " samples, " + std::to_string(c.animated) + " animated" +
+         (c.agents > 0 ? ", " + std::to_string(c.agents) + " agents" : "");
 }
 
 }  // namespace limbic::app

@@ -46,11 +46,8 @@ Bounds flockBounds(const std::vector<SceneFlock>& flocks, const std::vector<Scen
 /// std::invalid_argument "<flag>: <file>: ..." for a missing or malformed file.
 std::vector<Eigen::Vector3d> readPathCsv(const std::string& file, const std::string& flag);
 
-/// Creates the folder of the page file `file` and checks that the file can be written, before a
-/// command does its work; throws std::invalid_argument "<flag>: ..." otherwise.
-void prepareHtmlFile(const std::string& file, const std::string& flag);
-
-/// Writes the page and prints "wrote <file>: N triangles, ..." (the counts the page reports).
-void writeScenePageReported(const Scene& scene, const std::string& html_path);
+/// Writes the page to `html_path` and returns the line that reports it, naming `shown_path`
+/// (where the page ends up): "wrote <shown_path>: N triangles, ..." (the counts the page reports).
+std::string writeScenePageNoted(const Scene& scene, const std::string& html_path, const std::string& shown_path);
 
 }  // namespace limbic::app

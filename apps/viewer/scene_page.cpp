@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "control/data_dir.h"
+#include "planning/evaluation/output_file.h"
 
 namespace limbic::app {
 namespace {
@@ -351,8 +352,7 @@ SceneCounts writeScenePage(const Scene& scene, const std::string& html_path) {
   const std::string assets = dataDir() + "/viewer/";
   const std::string page = renderScenePage(scene, readFile(assets + "scene_template.html"),
                                            readFile(assets + "viewer.bundle.js"));
-  std::ofstream out(html_path, std::ios::binary);
-  if (!(out << page)) throw std::runtime_error("cannot write " + html_path);
+  writeFileWhole(html_path, page);
   return sceneCounts(scene);
 }
 

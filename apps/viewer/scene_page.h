@@ -113,8 +113,8 @@ std::string renderScenePage(const Scene& scene, const std::string& page_template
 std::string viewerAssetsMissing();
 
 /// renderScenePage with the installed template and script (dataDir()/viewer), written to
-/// `html_path`. Throws std::runtime_error when the assets are missing or the file cannot be
-/// written.
+/// `html_path` whole or not at all. Throws std::runtime_error when the assets are missing and
+/// WriteError (planning/evaluation/output_file.h) when the file cannot be written.
 SceneCounts writeScenePage(const Scene& scene, const std::string& html_path);
 
 }  // namespace limbic::app

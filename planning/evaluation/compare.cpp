@@ -22,6 +22,7 @@
 #include "planning/evaluation/benchmark_log.h"
 #include "planning/evaluation/build_info.h"
 #include "planning/evaluation/compare_config_json.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/evaluation/output_format.h"
 #include "planning/ompl_planner.h"
 #include "planning/planner_params.h"
@@ -123,13 +124,6 @@ std::string sanitize(std::string name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
   }
   return name;
-}
-
-std::ofstream openForWriting(const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw std::invalid_argument("cannot write " + file);
-  out.precision(10);
-  return out;
 }
 
 CaseSummary summarizeCase(std::size_t case_index, const CompareCase& c,
@@ -498,7 +492,7 @@ std::string cpuDescription() {
 }
 
 void writeCompareCsv(const CompareResults& results, const std::string& file) {
-  std::ofstream out = openForWriting(file);
+  std::ostringstream out = outputText();
   out << "world,query,planner,runs,successes,success_rate";
   for (const auto& metric : summaryMetrics()) {
     out << ',' << metric.first << "_q1," << metric.first << "_median," << metric.first << "_q3";
@@ -518,6 +512,7 @@ void writeCompareCsv(const CompareResults& results, const std::string& file) {
         << (summary.reference_length_m ? std::to_string(summary.reached_reference) : "") << ','
         << csvNumber(to.q1) << ',' << csvNumber(to.median) << ',' << csvNumber(to.q3) << '\n';
   }
+  writeFileWhole(file, out.str());
 }
 
 void writeCompareJson(const CompareResults& results, const std::string& file) {
@@ -554,11 +549,11 @@ void writeCompareJson(const CompareResults& results, const std::string& file) {
         {"q1", to.q1}, {"median", to.median}, {"q3", to.q3}, {"samples", to.samples}};
     json["cases"].push_back(std::move(entry));
   }
-  openForWriting(file) << json.dump(2) << '\n';
+  writeFileWhole(file, json.dump(2) + '\n');
 }
 
 void writeRunsCsv(const CompareResults& results, const std::string& file) {
-  std::ofstream out = openForWriting(file);
+  std::ostringstream out = outputText();
   out << "world,query,planner,run,seed,status,success,planning_time_s,collision_checks,"
          "iterations,waypoints,path_length_m,min_clearance_m,smoothness_rad,raw_path_length_m,"
          "reference_length_m,time_to_reference_length_s\n";
@@ -573,6 +568,7 @@ void writeRunsCsv(const CompareResults& results, const std::string& file) {
         << ',' << csvOptional(run.result.stats.raw_length_m) << ','
         << csvOptional(c.reference_length_m) << ',' << csvOptional(run.time_to_reference_s) << '\n';
   }
+  writeFileWhole(file, out.str());
 }
 
 std::vector<std::string> writeCompareLogs(const CompareResults& results, const std::string& dir) {
@@ -611,8 +607,9 @@ std::vector<std::string> writeCompareLogs(const CompareResults& results, const s
       experiment.planners.push_back(std::move(planner));
     }
     const std::string file = dir + "/" + sanitize(head.world) + "_" + sanitize(head.query) + ".log";
-    std::ofstream out = openForWriting(file);
+    std::ostringstream out = outputText();
     writeBenchmarkLog(out, experiment);
+    writeFileWhole(file, out.str());
     files.push_back(file);
     first = last;
   }
@@ -620,7 +617,7 @@ std::vector<std::string> writeCompareLogs(const CompareResults& results, const s
 }
 
 void writeComparePaths(const CompareResults& results, const std::string& file) {
-  std::ofstream out = openForWriting(file);
+  std::ostringstream out = outputText();
   out << "world,query,planner,run,x_m,y_m,z_m\n";
   const auto runs_per_case = static_cast<std::size_t>(results.config.runs);
   for (std::size_t c = 0; c < results.cases.size(); ++c) {
@@ -635,6 +632,7 @@ void writeComparePaths(const CompareResults& results, const std::string& file) {
           << p.x() << ',' << p.y() << ',' << p.z() << '\n';
     }
   }
+  writeFileWhole(file, out.str());
 }
 
 }  // namespace limbic

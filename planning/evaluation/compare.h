@@ -165,6 +165,9 @@ class CompareStudy {
 std::string hostName();
 std::string cpuDescription();
 
+/// The writers below write each file whole or not at all (output_file.h): a failed write throws
+/// WriteError naming the file.
+
 /// compare.csv: one row per case with success rate and q1/median/q3 of every metric.
 void writeCompareCsv(const CompareResults& results, const std::string& file);
 /// compare.json: configuration, machine, wall time, and the same per-case figures.

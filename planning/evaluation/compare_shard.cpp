@@ -11,6 +11,7 @@
 
 #include "planning/evaluation/build_info.h"
 #include "planning/evaluation/compare_config_json.h"
+#include "planning/evaluation/output_file.h"
 
 namespace limbic {
 namespace {
@@ -224,9 +225,7 @@ void writeCompareShard(const CompareResults& results, const std::string& file) {
                       {"started_unix_s", results.started},
                       {"wall_time_s", results.wall_time_s},
                       {"runs", std::move(runs)}};
-  std::ofstream out(file);
-  if (!out) throw std::invalid_argument("cannot write " + file);
-  out << value.dump() << '\n';
+  writeFileWhole(file, value.dump() + '\n');
 }
 
 CompareResults mergeCompareShards(const std::vector<std::string>& files) {

@@ -20,4 +20,10 @@ std::string textNumber(double value, int precision) {
   return text.str();
 }
 
+std::ostringstream outputText() {
+  std::ostringstream text;
+  text.precision(10);
+  return text;
+}
+
 }  // namespace limbic

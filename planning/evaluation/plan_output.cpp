@@ -2,25 +2,19 @@
 
 #include "geometry/collision_checker.h"
 #include "planning/evaluation/build_info.h"
+#include "planning/evaluation/output_file.h"
+#include "planning/evaluation/output_format.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <optional>
 #include <stdexcept>
 
 namespace limbic {
 namespace {
-
-std::ofstream openForWriting(const std::string& file) {
-  std::ofstream out(file);
-  if (!out) throw std::invalid_argument("cannot write " + file);
-  out.precision(10);
-  return out;
-}
 
 /// Writes the occupied cells of one view; `point(u, v)` maps view coordinates to the world.
 template <typename ToPoint>
@@ -55,25 +49,15 @@ nlohmann::json jsonNumber(const std::optional<double>& value) {
 
 }  // namespace
 
-void prepareOutputDir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  fs::create_directories(dir, error);
-  const fs::path probe = fs::path(dir) / ".limbic_write_probe";
-  if (error || !std::ofstream(probe)) {
-    throw std::invalid_argument("output folder " + dir + " is not writable");
-  }
-  fs::remove(probe, error);
-}
-
 void writePathCsv(const std::string& file, const Path& path) {
-  std::ofstream out = openForWriting(file);
+  std::ostringstream out = outputText();
   out << "x_m,y_m,z_m\n";
   for (const Eigen::Vector3d& p : path) out << p.x() << ',' << p.y() << ',' << p.z() << '\n';
+  writeFileWhole(file, out.str());
 }
 
 void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice>& slices) {
-  std::ofstream out = openForWriting(file);
+  std::ostringstream out = outputText();
   out << "world,query,view,u_min_m,u_max_m,v_min_m,v_max_m,cell_m,u_m,v_m\n";
   for (const PlotSlice& slice : slices) {
     const Bounds& b = slice.world->bounds();
@@ -84,6 +68,7 @@ void writeObstacleSlicesCsv(const std::string& file, const std::vector<PlotSlice
     writeSliceView(out, slice.world, prefix, "side", b.min.x(), b.max.x(), b.min.z(), b.max.z(),
                    [&at](double x, double z) { return Eigen::Vector3d(x, at.y(), z); });
   }
+  writeFileWhole(file, out.str());
 }
 
 void writePlanSummaryJson(const std::string& file, const PlanSummary& summary) {
@@ -109,7 +94,7 @@ void writePlanSummaryJson(const std::string& file, const PlanSummary& summary) {
       {"smoothness_rad", summary.metrics.smoothness_rad},
       {"counters", summary.result.stats.counters},
   };
-  openForWriting(file) << json.dump(2) << '\n';
+  writeFileWhole(file, json.dump(2) + '\n');
 }
 
 }  // namespace limbic

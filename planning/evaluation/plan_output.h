@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Files every planning command writes, the same for every planner: the path as CSV, the
-/// world's obstacle boxes for plots, and the per-plan summary.json.
+/// world's obstacle boxes for plots, and the per-plan summary.json. Each is written whole or
+/// not at all (output_file.h): a failed write throws WriteError.
 
 #include <memory>
 #include <string>
@@ -12,9 +13,6 @@
 #include "planning/planner.h"
 
 namespace limbic {
-
-/// Creates `dir` if needed and proves it writable; throws std::invalid_argument naming it.
-void prepareOutputDir(const std::string& dir);
 
 /// x_m,y_m,z_m per waypoint, with a header line.
 void writePathCsv(const std::string& file, const Path& path);

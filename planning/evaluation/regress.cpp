@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "planning/evaluation/compare.h"
+#include "planning/evaluation/output_file.h"
 #include "planning/planner.h"
 
 namespace limbic {
@@ -305,9 +306,7 @@ std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool 
   }
   if (update) {
     golden["cases"] = updated_cases;
-    std::ofstream out(file);
-    if (!out) throw std::invalid_argument("cannot write " + file.string());
-    out << golden.dump(2) << '\n';
+    writeFileWhole(file.string(), golden.dump(2) + '\n');
   }
   return outcomes;
 }

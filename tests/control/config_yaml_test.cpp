@@ -174,8 +174,7 @@ TEST(ConfigYaml, ADirectoryOrAnEmptyFileIsNoConfig) {
 TEST(ConfigYaml, SavedGainsReadBackToTheSameController) {
   for (const std::string& name : controllerNames()) {
     const auto original = test::defaultController(name);
-    const std::string path = writeTemp(name + "_roundtrip.yaml", "");
-    saveControllerGains(*original, path);
+    const std::string path = writeTemp(name + "_roundtrip.yaml", controllerGainsYaml(*original));
     const auto reloaded = makeController(loadControllerGains(path), test::os4());
     EXPECT_EQ(reloaded->name(), name);
     const Scenario square = makeScenarios("square", test::os4()).front();

@@ -1,0 +1,71 @@
+#include "apps/interrupts.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <thread>
+
+namespace limbic::app {
+namespace {
+
+std::recursive_mutex& commitMutex() {
+  static std::recursive_mutex mutex;
+  return mutex;
+}
+
+// Guarded by commitMutex().
+std::string staging_folder;
+pid_t plot_process = 0;
+
+sigset_t interruptSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  return signals;
+}
+
+[[noreturn]] void stopForSignal(int signal) {
+  std::lock_guard<std::recursive_mutex> lock(commitMutex());
+  if (plot_process > 0) {
+    ::kill(-plot_process, signal);
+    ::waitpid(plot_process, nullptr, 0);  // or already reaped by the main thread: either way gone
+  }
+  if (!staging_folder.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(staging_folder, ignored);
+  }
+  const std::string note = std::string("limbic: stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + "\n";
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, note.data(), note.size());
+  ::_exit(128 + signal);
+}
+
+}  // namespace
+
+void handleInterruptsOnOwnThread() {
+  const sigset_t signals = interruptSignals();
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::thread([signals] {
+    int signal = 0;
+    while (sigwait(&signals, &signal) != 0) {
+    }
+    stopForSignal(signal);
+  }).detach();
+}
+
+SignalsDeferred::SignalsDeferred() : lock_(commitMutex()) {}
+
+void setStagingFolderToRemove(const std::string& dir) {
+  std::lock_guard<std::recursive_mutex> lock(commitMutex());
+  staging_folder = dir;
+}
+
+void setPlotProcessToStop(pid_t pid) {
+  std::lock_guard<std::recursive_mutex> lock(commitMutex());
+  plot_process = pid;
+}
+
+}  // namespace limbic::app
