@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <filesystem>
 #include <string>
 #include <thread>
 
@@ -17,7 +16,7 @@ std::recursive_mutex& commitMutex() {
 }
 
 // Guarded by commitMutex().
-std::string staging_folder;
+std::function<void()> cleanup_on_interrupt;
 pid_t plot_process = 0;
 
 sigset_t interruptSignals() {
@@ -34,10 +33,10 @@ sigset_t interruptSignals() {
     ::kill(-plot_process, signal);
     ::waitpid(plot_process, nullptr, 0);  // or already reaped by the main thread: either way gone
   }
-  if (!staging_folder.empty()) {
-    std::error_code ignored;
-    std::filesystem::remove_all(staging_folder, ignored);
-  }
+  // Moved out first: the cleanup may clear its own registration.
+  const std::function<void()> cleanup = std::move(cleanup_on_interrupt);
+  cleanup_on_interrupt = nullptr;
+  if (cleanup) cleanup();
   const std::string note = std::string("limbic: stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + "\n";
   [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, note.data(), note.size());
   ::_exit(128 + signal);
@@ -58,9 +57,9 @@ void handleInterruptsOnOwnThread() {
 
 SignalsDeferred::SignalsDeferred() : lock_(commitMutex()) {}
 
-void setStagingFolderToRemove(const std::string& dir) {
+void setCleanupOnInterrupt(std::function<void()> cleanup) {
   std::lock_guard<std::recursive_mutex> lock(commitMutex());
-  staging_folder = dir;
+  cleanup_on_interrupt = std::move(cleanup);
 }
 
 void setPlotProcessToStop(pid_t pid) {

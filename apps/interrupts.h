@@ -2,13 +2,14 @@
 /// \file
 /// SIGINT and SIGTERM, the command line's business alone (no library touches signals). main
 /// blocks both in every thread and waits for them on a thread of its own, which then stops the
-/// running plot script (its own process group), removes the staged files of the output folder
-/// being written, and exits with 128 + the signal. A signal that arrives while outputs are
+/// running plot script (its own process group), undoes the output folder being written (its
+/// staged files, its lock, a folder the run created) and exits with 128 + the signal. A signal that arrives while outputs are
 /// committed (SignalsDeferred) waits until they are: the folder holds the old study or the
 /// complete new one.
 
 #include <sys/types.h>
 
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -25,8 +26,9 @@ class SignalsDeferred {
   std::unique_lock<std::recursive_mutex> lock_;
 };
 
-/// The staging folder an interrupt removes; "" for none.
-void setStagingFolderToRemove(const std::string& dir);
+/// What an interrupt undoes before the process exits (an output folder's staged files and
+/// lock); empty for nothing.
+void setCleanupOnInterrupt(std::function<void()> cleanup);
 /// The plot script an interrupt stops (the process and its group); 0 for none.
 void setPlotProcessToStop(pid_t pid);
 

@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "apps/interrupts.h"
+#include "apps/output_folder.h"
 #include "planning/evaluation/output_file.h"
 #include "planning/ompl_console.h"
 
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
     std::cerr << "limbic: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const limbic::WriteError& e) {
-    std::cerr << "limbic: error: " << e.what() << "\n";
+    std::cerr << "limbic: error: " << withFinalNames(e.what()) << "\n";
     return kExitTaskFailed;
   } catch (const std::exception& e) {
     std::cerr << "limbic: internal error: " << e.what() << "\n";

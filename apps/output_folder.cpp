@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -86,6 +87,34 @@ void syncFolder(const std::string& dir) {
   if (error != 0 && error != EINVAL) throw WriteError("cannot write " + dir + ": " + systemReason(error));
 }
 
+/// `dir` absolute, without "." and ".." parts or a trailing separator.
+fs::path normalFolder(const std::string& dir) {
+  std::error_code error;
+  const fs::path folder = fs::absolute(dir, error).lexically_normal();
+  return folder.has_filename() ? folder : folder.parent_path();
+}
+
+/// The topmost folder of `dir` that does not exist yet ("" when `dir` exists).
+std::string topmostMissing(const std::string& dir) {
+  std::error_code error;
+  fs::path missing;
+  for (fs::path folder = normalFolder(dir); !fs::exists(folder, error) && folder.has_relative_path();
+       folder = folder.parent_path()) {
+    missing = folder;
+  }
+  return missing.string();
+}
+
+/// For tests only: with LIMBIC_TEST_PAUSE_BEFORE_COMMIT=<file>, a command whose outputs are all
+/// staged creates <file> and waits there for a signal, so a test interrupts the write phase at a
+/// known point instead of racing it.
+void pauseForTestBeforeCommit() {
+  const char* marker = std::getenv("LIMBIC_TEST_PAUSE_BEFORE_COMMIT");
+  if (marker == nullptr || *marker == '\0') return;
+  writeFileWhole(marker, "");
+  for (;;) ::pause();
+}
+
 }  // namespace
 
 void prepareOutputFile(const std::string& file, const std::string& flag) {
@@ -106,6 +135,12 @@ void writeLoneFile(const std::string& file, const std::function<void(const std::
   write(file);
 }
 
+std::string withFinalNames(std::string text) {
+  const std::string staged = std::string("/") + kStagingFolder + "/";
+  for (auto at = text.find(staged); at != std::string::npos; at = text.find(staged, at)) text.replace(at, staged.size(), "/");
+  return text;
+}
+
 void createFolderForOutputs(const std::string& dir) {
   std::error_code error;
   fs::create_directories(dir, error);
@@ -115,7 +150,7 @@ void createFolderForOutputs(const std::string& dir) {
 OutputFolder::OutputFolder(const std::string& dir, const std::string& flag) : dir_(dir) {
   if (dir.empty()) throw std::invalid_argument(flag + ": empty folder name");
   std::error_code error;
-  created_ = !fs::exists(dir, error);
+  created_ = topmostMissing(dir);
   fs::create_directories(dir, error);
   if (error) throw std::invalid_argument(flag + ": cannot create " + dir + " (" + error.message() + ")");
   lock(flag);
@@ -126,7 +161,7 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& flag) : di
     release();
     throw std::invalid_argument(flag + ": output folder " + dir + " is not writable (" + error.message() + ")");
   }
-  setStagingFolderToRemove(staging_);
+  setCleanupOnInterrupt([this] { release(); });
 }
 
 /// The lock file exists only while a run holds it: the holder removes it before letting go, so
@@ -161,7 +196,7 @@ void OutputFolder::release() {
   std::error_code ignored;
   if (!staging_.empty()) {
     fs::remove_all(staging_, ignored);
-    setStagingFolderToRemove("");
+    setCleanupOnInterrupt(nullptr);
     staging_.clear();
   }
   if (lock_fd_ >= 0) {
@@ -169,14 +204,18 @@ void OutputFolder::release() {
     ::close(lock_fd_);
     lock_fd_ = -1;
   }
-  if (created_ && !committed_) fs::remove(dir_, ignored);  // only if nothing else was put there meanwhile
+  if (!created_.empty() && !committed_) {  // the folders this run made, if nothing else was put there meanwhile
+    for (fs::path folder = normalFolder(dir_); fs::remove(folder, ignored);
+         folder = folder.parent_path()) {
+      if (folder == created_) break;
+    }
+  }
 }
 
 std::string OutputFolder::staged(const std::string& name) const { return (fs::path(staging_) / name).string(); }
 
 std::string OutputFolder::stagedIfInside(const std::string& file) const {
-  const fs::path relative =
-      fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(dir_).lexically_normal());
+  const fs::path relative = fs::absolute(file).lexically_normal().lexically_relative(normalFolder(dir_));
   if (relative.empty() || relative == "." || *relative.begin() == "..") return file;
   createFolderForOutputs(fs::path(staged(relative.string())).parent_path().string());
   return staged(relative.string());
@@ -194,6 +233,7 @@ void OutputFolder::writeFile(const std::string& file, const std::function<void(c
 void OutputFolder::announce(const std::string& line) { announcements_.push_back(line); }
 
 void OutputFolder::commit() {
+  pauseForTestBeforeCommit();
   const fs::path dir(dir_);
   const std::vector<std::string> written = filesUnder(staging_);
   const std::vector<std::string> previous = manifestEntries(dir / kManifestFile);

@@ -25,6 +25,9 @@ void prepareOutputFile(const std::string& file, const std::string& flag);
 /// folder, then `write(file)` with signals deferred, so a kill never leaves its temporary behind.
 void writeLoneFile(const std::string& file, const std::function<void(const std::string&)>& write);
 
+/// `text` (an error message) with every staged file named by its final name.
+std::string withFinalNames(std::string text);
+
 /// Creates `dir` (a subfolder of the staged files); throws WriteError naming it.
 void createFolderForOutputs(const std::string& dir);
 
@@ -57,7 +60,7 @@ class OutputFolder {
   std::string dir_;
   std::string staging_;
   int lock_fd_ = -1;
-  bool created_ = false;
+  std::string created_;  ///< the topmost folder this run created for dir_, "" for none
   bool committed_ = false;
   std::vector<std::string> announcements_;
 

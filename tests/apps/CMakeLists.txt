@@ -63,3 +63,6 @@ endif()
 limbic_add_cli_test(output_conventions_test)
 # The flock command's outputs: finite, unit-labelled, a diverged flock said once with exit 3.
 limbic_add_cli_test(flock_outputs_test)
+# Outputs written whole or not at all: a full tmpfs (mounted by the test as root, else skipped),
+# a SIGTERM in the write phase, two runs on one --out, a reused --out.
+limbic_add_cli_test(safe_writes_test)
