@@ -121,11 +121,15 @@ void prepareOutputFile(const std::string& file, const std::string& flag) {
   if (file.empty()) throw std::invalid_argument(flag + ": empty file name");
   std::error_code error;
   if (fs::is_directory(file, error)) throw std::invalid_argument(flag + ": " + file + " is a directory");
-  fs::path folder = fs::absolute(file, error).parent_path();
+  const fs::path parent = fs::absolute(file, error).parent_path();
+  fs::path folder = parent;
   while (!fs::exists(folder, error) && folder.has_relative_path()) folder = folder.parent_path();
-  if (!fs::is_directory(folder, error)) throw std::invalid_argument(flag + ": " + folder.string() + " is not a folder");
-  if (::access(folder.c_str(), W_OK | X_OK) != 0)
-    throw std::invalid_argument(flag + ": cannot write in " + folder.string() + " (" + systemReason(errno) + ")");
+  if (!fs::is_directory(folder, error)) throw std::invalid_argument(flag + ": cannot write " + file + " (" + folder.string() + " is not a folder)");
+  // The folder is made when the file is written; a probe folder proves now that it can be.
+  const fs::path probe = folder / (".limbic-probe-" + std::to_string(::getpid()));
+  const int made = folder == parent ? ::access(folder.c_str(), W_OK | X_OK) : ::mkdir(probe.c_str(), 0700);
+  if (made != 0) throw std::invalid_argument(flag + ": cannot write " + file + " (" + systemReason(errno) + ")");
+  if (folder != parent) ::rmdir(probe.c_str());
 }
 
 void writeLoneFile(const std::string& file, const std::function<void(const std::string&)>& write) {
