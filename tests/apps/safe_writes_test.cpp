@@ -66,15 +66,15 @@ void expectWholeStudy(const fs::path& dir) {
   EXPECT_EQ(present, listed);
 }
 
-/// `limbic args...` started in the background with `LIMBIC_TEST_PAUSE_BEFORE_COMMIT=marker`: it
-/// stops once its outputs are staged, before the commit, and creates `marker` there.
-pid_t startPausedBeforeCommit(const std::vector<std::string>& args, const fs::path& marker, const fs::path& scratch) {
+/// `limbic args...` started in the background with the environment entries `extra` added; its
+/// streams go to bg_stdout.txt and bg_stderr.txt in `scratch`.
+pid_t startLimbic(const std::vector<std::string>& args, const std::vector<std::string>& extra, const fs::path& scratch) {
   std::vector<std::string> argv = {LIMBIC_EXECUTABLE};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> pointers;
   for (std::string& arg : argv) pointers.push_back(arg.data());
   pointers.push_back(nullptr);
-  std::vector<std::string> environment = {"LIMBIC_TEST_PAUSE_BEFORE_COMMIT=" + marker.string()};
+  std::vector<std::string> environment = extra;
   for (char** e = environ; *e != nullptr; ++e) environment.emplace_back(*e);
   std::vector<char*> env;
   for (std::string& entry : environment) env.push_back(entry.data());
@@ -91,8 +91,14 @@ pid_t startPausedBeforeCommit(const std::vector<std::string>& args, const fs::pa
   return error == 0 ? pid : -1;
 }
 
-/// Waits until `pid` has staged its outputs (true) or exited (false, its status in `status`).
-bool waitForPause(pid_t pid, const fs::path& marker, int& status) {
+/// With LIMBIC_TEST_PAUSE_BEFORE_COMMIT=marker, limbic stops once its outputs are staged, before
+/// the commit, and creates `marker` there.
+pid_t startPausedBeforeCommit(const std::vector<std::string>& args, const fs::path& marker, const fs::path& scratch) {
+  return startLimbic(args, {"LIMBIC_TEST_PAUSE_BEFORE_COMMIT=" + marker.string()}, scratch);
+}
+
+/// Waits until `marker` exists (true) or `pid` has exited (false, its status in `status`).
+bool waitForMarker(pid_t pid, const fs::path& marker, int& status) {
   while (!fs::exists(marker)) {
     if (::waitpid(pid, &status, WNOHANG) == pid) return false;
     ::usleep(10000);
@@ -116,7 +122,7 @@ TEST(SafeWrites, SigtermInTheWritePhaseLeavesTheOldStudyWholeAndExits143) {
   const pid_t pid = startPausedBeforeCommit(compareArgs("window.yaml", out.string()), marker, scratch);
   ASSERT_GT(pid, 0);
   int status = 0;
-  ASSERT_TRUE(waitForPause(pid, marker, status)) << readFile(scratch / "bg_stderr.txt");
+  ASSERT_TRUE(waitForMarker(pid, marker, status)) << readFile(scratch / "bg_stderr.txt");
   EXPECT_TRUE(fs::exists(out / ".limbic-staging" / "runs.csv")) << "the new study is staged";
   ASSERT_EQ(::kill(pid, SIGTERM), 0);
   EXPECT_EQ(waitForExit(pid), 128 + SIGTERM);
@@ -126,6 +132,35 @@ TEST(SafeWrites, SigtermInTheWritePhaseLeavesTheOldStudyWholeAndExits143) {
   EXPECT_FALSE(fs::exists(out / ".limbic-staging"));
 }
 
+TEST(SafeWrites, SigtermStopsTheRunningPlotScriptToo) {
+  const fs::path scratch = freshScratch("safe_writes_plot");
+  // A data folder with the shipped configs and a plot script that says its pid, then waits.
+  const fs::path data = scratch / "data";
+  fs::create_directories(data / "plot");
+  fs::create_directory_symlink(fs::path(LIMBIC_SOURCE_DIR) / "control" / "config", data / "config");
+  std::ofstream(data / "plot" / "plot_flight.py")
+      << "import os, time\n"
+         "marker = os.environ['LIMBIC_TEST_PLOT_PID']\n"
+         "open(marker + '.tmp', 'w').write(str(os.getpid()))\n"
+         "os.rename(marker + '.tmp', marker)\n"
+         "time.sleep(3600)\n";
+  const fs::path marker = scratch / "plot.pid", out = scratch / "out";
+  const pid_t pid = startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string()},
+                                {"LIMBIC_DATA_DIR=" + data.string(), "LIMBIC_TEST_PLOT_PID=" + marker.string()},
+                                scratch);
+  ASSERT_GT(pid, 0);
+  int status = 0;
+  if (!waitForMarker(pid, marker, status)) {
+    GTEST_SKIP() << "the plot script did not start (no Python interpreter?): " << readFile(scratch / "bg_stderr.txt");
+  }
+  const pid_t plot = std::stoi(readFile(marker));
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  EXPECT_EQ(waitForExit(pid), 128 + SIGTERM);
+  EXPECT_NE(::kill(plot, 0), 0) << "the plot script " << plot << " outlived limbic";
+  EXPECT_FALSE(fs::exists(out));
+  if (::kill(plot, 0) == 0) ::kill(plot, SIGKILL);
+}
+
 TEST(SafeWrites, ASecondRunOnAFolderInUseIsRefusedWithExit2) {
   const fs::path scratch = freshScratch("safe_writes_lock");
   const fs::path out = scratch / "out";
@@ -133,7 +168,7 @@ TEST(SafeWrites, ASecondRunOnAFolderInUseIsRefusedWithExit2) {
   const pid_t pid = startPausedBeforeCommit(compareArgs("empty_room.yaml", out.string()), marker, scratch);
   ASSERT_GT(pid, 0);
   int status = 0;
-  ASSERT_TRUE(waitForPause(pid, marker, status)) << readFile(scratch / "bg_stderr.txt");
+  ASSERT_TRUE(waitForMarker(pid, marker, status)) << readFile(scratch / "bg_stderr.txt");
 
   const CommandRun second = runLimbic(compareArgs("window.yaml", out.string()), scratch);
   EXPECT_EQ(second.exit_code, 2);
