@@ -3,9 +3,9 @@
 /// SIGINT and SIGTERM, the command line's business alone (no library touches signals). main
 /// blocks both in every thread and waits for them on a thread of its own, which then stops the
 /// running plot script (its own process group), undoes the output folder being written (its
-/// staged files, its lock, a folder the run created) and exits with 128 + the signal. A signal that arrives while outputs are
-/// committed (SignalsDeferred) waits until they are: the folder holds the old study or the
-/// complete new one.
+/// staged files, its lock, a folder the run created) and exits with 128 + the signal. A signal
+/// that arrives while outputs are committed (SignalsDeferred) waits until they are: the folder
+/// holds the old study or the complete new one.
 
 #include <sys/types.h>
 

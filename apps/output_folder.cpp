@@ -124,7 +124,8 @@ void prepareOutputFile(const std::string& file, const std::string& flag) {
   const fs::path parent = fs::absolute(file, error).parent_path();
   fs::path folder = parent;
   while (!fs::exists(folder, error) && folder.has_relative_path()) folder = folder.parent_path();
-  if (!fs::is_directory(folder, error)) throw std::invalid_argument(flag + ": cannot write " + file + " (" + folder.string() + " is not a folder)");
+  if (!fs::is_directory(folder, error))
+    throw std::invalid_argument(flag + ": cannot write " + file + " (" + folder.string() + " is not a folder)");
   // The folder is made when the file is written; a probe folder proves now that it can be.
   const fs::path probe = folder / (".limbic-probe-" + std::to_string(::getpid()));
   const int made = folder == parent ? ::access(folder.c_str(), W_OK | X_OK) : ::mkdir(probe.c_str(), 0700);
@@ -141,7 +142,9 @@ void writeLoneFile(const std::string& file, const std::function<void(const std::
 
 std::string withFinalNames(std::string text) {
   const std::string staged = std::string("/") + kStagingFolder + "/";
-  for (auto at = text.find(staged); at != std::string::npos; at = text.find(staged, at)) text.replace(at, staged.size(), "/");
+  for (auto at = text.find(staged); at != std::string::npos; at = text.find(staged, at)) {
+    text.replace(at, staged.size(), "/");
+  }
   return text;
 }
 

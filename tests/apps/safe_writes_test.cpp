@@ -68,7 +68,8 @@ void expectWholeStudy(const fs::path& dir) {
 
 /// `limbic args...` started in the background with the environment entries `extra` added; its
 /// streams go to bg_stdout.txt and bg_stderr.txt in `scratch`.
-pid_t startLimbic(const std::vector<std::string>& args, const std::vector<std::string>& extra, const fs::path& scratch) {
+pid_t startLimbic(const std::vector<std::string>& args, const std::vector<std::string>& extra,
+                  const fs::path& scratch) {
   std::vector<std::string> argv = {LIMBIC_EXECUTABLE};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> pointers;
