@@ -133,18 +133,42 @@ TEST(SafeWrites, SigtermInTheWritePhaseLeavesTheOldStudyWholeAndExits143) {
   EXPECT_FALSE(fs::exists(out / ".limbic-staging"));
 }
 
-TEST(SafeWrites, SigtermStopsTheRunningPlotScriptToo) {
-  const fs::path scratch = freshScratch("safe_writes_plot");
-  // A data folder with the shipped configs and a plot script that says its pid, then waits.
+/// A data folder (LIMBIC_DATA_DIR) with the shipped configs and `script` as plot_flight.py.
+fs::path dataWithPlotScript(const fs::path& scratch, const std::string& script) {
   const fs::path data = scratch / "data";
   fs::create_directories(data / "plot");
   fs::create_directory_symlink(fs::path(LIMBIC_SOURCE_DIR) / "control" / "config", data / "config");
-  std::ofstream(data / "plot" / "plot_flight.py")
-      << "import os, time\n"
+  std::ofstream(data / "plot" / "plot_flight.py") << script;
+  return data;
+}
+
+TEST(SafeWrites, AFailedPlotScriptLeavesNoHalfWrittenImage) {
+  const fs::path scratch = freshScratch("safe_writes_failed_plot");
+  const fs::path data = dataWithPlotScript(scratch,
+                                           "import sys\n"
+                                           "out = sys.argv[sys.argv.index('--out-dir') + 1]\n"
+                                           "open(out + '/flight.png', 'w').write('half')\n"
+                                           "sys.exit(4)\n");
+  const fs::path out = scratch / "out";
+  const pid_t pid = startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string()},
+                                {"LIMBIC_DATA_DIR=" + data.string()}, scratch);
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(waitForExit(pid), 0) << "plots are optional";
+  const std::string errors = readFile(scratch / "bg_stderr.txt");
+  if (errors.find("exited with status 4") == std::string::npos) GTEST_SKIP() << "the plot script did not run: " << errors;
+  EXPECT_FALSE(fs::exists(out / "flight.png"));
+  expectWholeStudy(out);
+}
+
+TEST(SafeWrites, SigtermStopsTheRunningPlotScriptToo) {
+  const fs::path scratch = freshScratch("safe_writes_plot");
+  // A plot script that says its pid, then waits.
+  const fs::path data = dataWithPlotScript(scratch,
+      "import os, time\n"
          "marker = os.environ['LIMBIC_TEST_PLOT_PID']\n"
          "open(marker + '.tmp', 'w').write(str(os.getpid()))\n"
          "os.rename(marker + '.tmp', marker)\n"
-         "time.sleep(3600)\n";
+      "time.sleep(3600)\n");
   const fs::path marker = scratch / "plot.pid", out = scratch / "out";
   const pid_t pid = startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string()},
                                 {"LIMBIC_DATA_DIR=" + data.string(), "LIMBIC_TEST_PLOT_PID=" + marker.string()},
@@ -293,6 +317,15 @@ TEST_F(FullFileSystem, EveryWritingCommandFailsLoudlyAndLeavesNoPartialFile) {
   }
   expectLoudFailure(compareArgs("window.yaml", m + "/previous"));
   EXPECT_EQ(filesUnder(mount_ / "previous"), previous);
+
+  // Nearly full: the first files fit, a later one does not.
+  fs::resize_file(mount_ / "filler", fs::file_size(mount_ / "filler") - 8192);
+  for (const std::vector<std::string>& args : {commands[0], commands[4], commands[6]}) {
+    expectLoudFailure(args);
+    std::set<std::string> after = entriesUnder(mount_);
+    after.erase("filler");
+    EXPECT_EQ(after, before) << args[0] << " on a nearly full disk";
+  }
 }
 
 }  // namespace
