@@ -142,17 +142,24 @@ fs::path dataWithPlotScript(const fs::path& scratch, const std::string& script) 
   return data;
 }
 
+/// `limbic fly --scenario takeoff --controller pid --out <scratch>/out` with `script` as its plot
+/// script and the environment entries `extra`.
+pid_t flyWithPlotScript(const fs::path& scratch, const std::string& script, std::vector<std::string> extra) {
+  extra.push_back("LIMBIC_DATA_DIR=" + dataWithPlotScript(scratch, script).string());
+  return startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", (scratch / "out").string()},
+                     extra, scratch);
+}
+
 TEST(SafeWrites, AFailedPlotScriptLeavesNoHalfWrittenImage) {
   const fs::path scratch = freshScratch("safe_writes_failed_plot");
-  const fs::path data = dataWithPlotScript(scratch,
-                                           "import sys\n"
-                                           "out = sys.argv[sys.argv.index('--out-dir') + 1]\n"
-                                           "open(out + '/flight.png', 'w').write('half')\n"
-                                           "sys.exit(4)\n");
-  const fs::path out = scratch / "out";
-  const pid_t pid = startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string()},
-                                {"LIMBIC_DATA_DIR=" + data.string()}, scratch);
+  const pid_t pid = flyWithPlotScript(scratch,
+                                      "import sys\n"
+                                      "out = sys.argv[sys.argv.index('--out-dir') + 1]\n"
+                                      "open(out + '/flight.png', 'w').write('half')\n"
+                                      "sys.exit(4)\n",
+                                      {});
   ASSERT_GT(pid, 0);
+  const fs::path out = scratch / "out";
   EXPECT_EQ(waitForExit(pid), 0) << "plots are optional";
   const std::string errors = readFile(scratch / "bg_stderr.txt");
   if (errors.find("exited with status 4") == std::string::npos) GTEST_SKIP() << "the plot script did not run: " << errors;
@@ -162,17 +169,15 @@ TEST(SafeWrites, AFailedPlotScriptLeavesNoHalfWrittenImage) {
 
 TEST(SafeWrites, SigtermStopsTheRunningPlotScriptToo) {
   const fs::path scratch = freshScratch("safe_writes_plot");
-  // A plot script that says its pid, then waits.
-  const fs::path data = dataWithPlotScript(scratch,
-      "import os, time\n"
-         "marker = os.environ['LIMBIC_TEST_PLOT_PID']\n"
-         "open(marker + '.tmp', 'w').write(str(os.getpid()))\n"
-         "os.rename(marker + '.tmp', marker)\n"
-      "time.sleep(3600)\n");
   const fs::path marker = scratch / "plot.pid", out = scratch / "out";
-  const pid_t pid = startLimbic({"fly", "--scenario", "takeoff", "--controller", "pid", "--out", out.string()},
-                                {"LIMBIC_DATA_DIR=" + data.string(), "LIMBIC_TEST_PLOT_PID=" + marker.string()},
-                                scratch);
+  // A plot script that says its pid, then waits.
+  const pid_t pid = flyWithPlotScript(scratch,
+                                      "import os, time\n"
+                                      "marker = os.environ['LIMBIC_TEST_PLOT_PID']\n"
+                                      "open(marker + '.tmp', 'w').write(str(os.getpid()))\n"
+                                      "os.rename(marker + '.tmp', marker)\n"
+                                      "time.sleep(3600)\n",
+                                      {"LIMBIC_TEST_PLOT_PID=" + marker.string()});
   ASSERT_GT(pid, 0);
   int status = 0;
   if (!waitForMarker(pid, marker, status)) {
