@@ -305,7 +305,7 @@ const std::vector<BadInput>& badInputs() {
       {"regress_case_key_typo", {"regress", "--golden", "@D/golden_case_typo"}, "g.json: cases[0]: unknown key 'min_sucess_rate'"},
       {"regress_case_matches_nothing", {"regress", "--golden", "@D/golden_case_unmatched"}, "g.json: cases[0]: no query 'nope' with planner 'rrtconnect'"},
       {"regress_missing_world", {"regress", "--golden", "@D/golden_missing_world"}, "nowhere.yaml: cannot open world file"},
-      {"regress_jobs_zero", {"regress", "--golden", "@S/tests/golden", "--jobs", "0"}, "--jobs must be at least 1"},
+      {"regress_jobs_zero", {"regress", "--golden", "@S/tests/golden", "--jobs", "0"}, "--jobs must be in [1, 1024]"},
       // --- flock ---
       {"flock_unknown_scenario", {"flock", "--scenario", "4d", "--out", "@O"}, "--scenario: unknown flocking scenario '4d'"},
       {"flock_no_scenario", {"flock", "--out", "@O"}, "--scenario is required"},
