@@ -13,7 +13,7 @@ set -eu
 PACKAGES="build-essential cmake pkg-config
 libeigen3-dev libfcl-dev libccd-dev libassimp-dev
 libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libssl-dev
 libgtest-dev libgmock-dev libbenchmark-dev
 python3 python3-matplotlib python3-numpy ompl-demos
 python3-dev pybind11-dev python3-pybind11 python3-pytest python3-distributed

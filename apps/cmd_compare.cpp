@@ -23,7 +23,8 @@ struct CompareOptions {
   CompareConfig config;
   std::vector<std::string> params;  ///< "planner.key=value"
   std::vector<std::string> time_limits;  ///< "planner=seconds"
-  std::string shard;  ///< "K/N"; "" runs the whole study
+  std::string shard;  ///< "K/N" when shard_given
+  bool shard_given = false;  ///< an empty --shard '' is bad input, not "no shard"
   std::string out_dir = "results/compare";
   bool plots = true;
   std::string html_file;  ///< empty: no pages
@@ -91,7 +92,7 @@ int runCompare(const CompareOptions& options) {
   config.jobs = jobsForThisMachine(config.jobs);
   addPlannerParams(config, options.params);
   addPlannerTimeLimits(config, options.time_limits);
-  if (!options.shard.empty()) config.shard = parseShard(options.shard);
+  if (options.shard_given) config.shard = parseShard(options.shard);
   if (config.shard && !options.html_file.empty())
     throw std::invalid_argument("--html: a shard holds only part of the study; write pages after limbic merge");
   const CompareStudy study(config);  // every input check happens here, before any run
@@ -143,7 +144,7 @@ void addCompareCommand(CLI::App& root, int& exit_code) {
                   "Reference planner (e.g. bel), run first: per query its median length is the "
                   "cost threshold of the anytime planners, and every other planner's runs "
                   "report the time to a path that short");
-  cmd->add_option("--shard", options->shard,
+  CLI::Option* shard = cmd->add_option("--shard", options->shard,
                   "Run only shard K of N of the study (K/N, 1 <= K <= N) and write its runs to "
                   "shard.json in --out, for limbic merge; same seeds as the whole study");
   cmd->add_flag("!--no-plots", options->plots, "Skip the obstacle slices and the PNG plots");
@@ -152,7 +153,10 @@ void addCompareCommand(CLI::App& root, int& exit_code) {
                   "Also write a 3-D HTML page of every run's paths here (several worlds: one page "
                   "each, <name>_<world>.html)")
       ->check(nonEmpty());
-  cmd->callback([options, &exit_code] { exit_code = runCompare(*options); });
+  cmd->callback([options, shard, &exit_code] {
+    options->shard_given = shard->count() > 0;
+    exit_code = runCompare(*options);
+  });
 }
 
 }  // namespace limbic::app

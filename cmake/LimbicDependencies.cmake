@@ -7,6 +7,8 @@ find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2 REQUIRED)
 find_package(Threads REQUIRED)
+# libcrypto's SHA-256: a study's shards are tied to the content of its worlds.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 find_package(ompl 1.5 REQUIRED)
 include(LimbicOmplTarget)

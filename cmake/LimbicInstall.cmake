@@ -18,7 +18,7 @@
 #   control         Eigen3, yaml-cpp, Threads (the flock step's worker pool)
 #   control_tuning  control + Ceres
 #   geometry        Eigen3, yaml-cpp, fcl, assimp
-#   planning        geometry + control + ompl, Threads
+#   planning        geometry + control + ompl, Threads, OpenSSL (Crypto)
 
 set(LIMBIC_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/limbic")
 set(LIMBIC_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/limbic")

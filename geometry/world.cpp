@@ -52,7 +52,10 @@ class WorldParser {
 
   std::unique_ptr<World::Impl> parse() {
     try {
-      return parseRoot(loadYaml());
+      std::unique_ptr<World::Impl> impl = parseRoot(loadYaml());
+      impl->source_files.push_back(path_);
+      impl->source_files.insert(impl->source_files.end(), mesh_files_.begin(), mesh_files_.end());
+      return impl;
     } catch (const YAML::Exception& e) {
       // Anything yaml-cpp rejects past parsing, e.g. a key that is itself a list.
       fail("line " + std::to_string(e.mark.line + 1), "unreadable YAML: " + e.msg);
@@ -240,6 +243,7 @@ class WorldParser {
     const std::string relative = text(node, path);
     const std::filesystem::path file = std::filesystem::path(path_).parent_path() / relative;
     report("reading mesh " + file.string());
+    mesh_files_.push_back(file.string());
     try {
       return loadMeshFile(file.string());
     } catch (const MeshLoadError& e) {
@@ -416,6 +420,7 @@ class WorldParser {
 
   std::string path_;
   const LoadProgress& progress_;
+  mutable std::vector<std::string> mesh_files_;  ///< as read, for World::sourceFiles
 };
 
 /// Start and goal of every query must be inside the bounds and free for the query's robot at
@@ -474,6 +479,7 @@ std::shared_ptr<const World> World::load(const std::string& yaml_path,
 
 const std::string& World::name() const { return impl_->name; }
 const std::string& World::sourcePath() const { return impl_->source_path; }
+const std::vector<std::string>& World::sourceFiles() const { return impl_->source_files; }
 const Bounds& World::bounds() const { return impl_->bounds; }
 const std::vector<Query>& World::queries() const { return impl_->queries; }
 double World::defaultRobotRadius() const { return impl_->default_robot_radius_m; }

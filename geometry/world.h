@@ -77,6 +77,9 @@ class World {
 
   const std::string& name() const;
   const std::string& sourcePath() const;
+  /// Every file the load read, in reading order: the world file, then each mesh file (a mesh
+  /// used twice is listed twice), so that a study can tell whether its world changed.
+  const std::vector<std::string>& sourceFiles() const;
   const Bounds& bounds() const;
   const std::vector<Query>& queries() const;
   /// Throws WorldError naming the world and the unknown query.

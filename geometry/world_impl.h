@@ -42,6 +42,7 @@ struct MovingSolid {
 struct World::Impl {
   std::string name;
   std::string source_path;
+  std::vector<std::string> source_files;
   Bounds bounds;
   std::vector<Query> queries;
   double default_robot_radius_m = 0.3;

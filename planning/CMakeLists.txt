@@ -23,6 +23,11 @@ add_library(limbic_planning
   evaluation/benchmark_log.cpp
   evaluation/compare.cpp
   evaluation/compare_shard.cpp
+  evaluation/compare_shard_json.cpp
+  evaluation/compare_config_json.cpp
+  evaluation/strict_json.cpp
+  evaluation/golden_json.cpp
+  evaluation/world_digest.cpp
   evaluation/build_info.cpp
   evaluation/regress.cpp
 )
@@ -31,7 +36,8 @@ add_library(limbic::planning ALIAS limbic_planning)
 # exported link interface, so consumers need not find it.
 target_link_libraries(limbic_planning
   PUBLIC limbic::geometry limbic::control
-  PRIVATE limbic::ompl $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads)
+  PRIVATE limbic::ompl $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> Threads::Threads
+          OpenSSL::Crypto)
 # The build's version and git commit (evaluation/build_info.h), refreshed on every build; the
 # header changes only with the commit, so only build_info.cpp recompiles.
 set(_limbic_build_info_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
@@ -47,6 +53,9 @@ add_dependencies(limbic_planning limbic_build_info)
 set_source_files_properties(evaluation/build_info.cpp PROPERTIES
                             INCLUDE_DIRECTORIES "${_limbic_build_info_dir}")
 # Not installed: ompl_checker.h is the OMPL validity/motion checker bridge (includes OMPL);
-# compare_config_json.h includes nlohmann/json.
+# The readers and writers of JSON files (compare_config_json.h, compare_shard_json.h,
+# golden_json.h, strict_json.h) include nlohmann/json.
 limbic_library(limbic_planning planning
-               INTERNAL_HEADERS ompl_checker.h evaluation/compare_config_json.h)
+               INTERNAL_HEADERS ompl_checker.h evaluation/compare_config_json.h
+                                evaluation/compare_shard_json.h evaluation/golden_json.h
+                                evaluation/strict_json.h)

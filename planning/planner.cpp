@@ -51,6 +51,24 @@ std::optional<std::string> timeLimitDefect(double limit_s) {
 
 }  // namespace
 
+std::string toString(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kExactSolution:
+      return "exact_solution";
+    case PlannerStatus::kApproximateSolution:
+      return "approximate_solution";
+    case PlannerStatus::kTimeout:
+      return "timeout";
+    case PlannerStatus::kStopped:
+      return "stopped";
+    case PlannerStatus::kInfeasible:
+      return "infeasible";
+    case PlannerStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
 std::string toString(ProblemField field) {
   switch (field) {
     case ProblemField::kChecker:

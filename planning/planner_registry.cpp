@@ -57,24 +57,6 @@ const std::vector<RegistryEntry>& registry() {
 
 }  // namespace
 
-std::string toString(PlannerStatus status) {
-  switch (status) {
-    case PlannerStatus::kExactSolution:
-      return "exact_solution";
-    case PlannerStatus::kApproximateSolution:
-      return "approximate_solution";
-    case PlannerStatus::kTimeout:
-      return "timeout";
-    case PlannerStatus::kStopped:
-      return "stopped";
-    case PlannerStatus::kInfeasible:
-      return "infeasible";
-    case PlannerStatus::kInvalidInput:
-      return "invalid_input";
-  }
-  return "unknown";
-}
-
 std::unique_ptr<Planner> makePlanner(const std::string& name, const PlannerParams& params) {
   const auto& entries = registry();
   const auto it = std::find_if(entries.begin(), entries.end(),

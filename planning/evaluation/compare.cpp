@@ -307,6 +307,7 @@ CompareStudy::CompareStudy(CompareConfig config) : config_(std::move(config)) {
   std::map<std::string, std::string> file_of_name;
   for (const std::string& file : config_.world_files) {
     std::shared_ptr<const World> world = World::load(file);
+    world_digests_.push_back(worldDigest(*world));
     const auto named = file_of_name.emplace(world->name(), file);
     if (!named.second) {
       // Results, logs and plots are filed by world name: one would overwrite the other.
@@ -348,6 +349,7 @@ CompareResults CompareStudy::run(const CompareProgress& progress) const {
   CompareResults results;
   results.config = config_;
   results.worlds = worlds_;
+  results.world_digests = world_digests_;
   results.cases = cases_;
   results.started = std::time(nullptr);
   const auto started = std::chrono::steady_clock::now();
@@ -444,6 +446,7 @@ CompareResults CompareStudy::assemble(std::vector<CompareRun> runs, std::time_t 
   results.config = config_;
   results.config.shard.reset();
   results.worlds = worlds_;
+  results.world_digests = world_digests_;
   results.cases = cases_;
   results.started = started;
   results.wall_time_s = wall_time_s;

@@ -27,6 +27,7 @@
 
 #include "geometry/collision_checker.h"
 #include "planning/evaluation/path_metrics.h"
+#include "planning/evaluation/world_digest.h"
 #include "planning/planner.h"
 
 namespace limbic {
@@ -115,6 +116,7 @@ struct CaseSummary {
 struct CompareResults {
   CompareConfig config;
   std::vector<std::shared_ptr<const World>> worlds;  ///< in config order
+  std::vector<std::vector<FileDigest>> world_digests;  ///< of each world's files, as loaded
   std::vector<CompareCase> cases;    ///< world-major, then query, then planner
   std::vector<CompareRun> runs;      ///< case-major, then run index (a shard's only)
   std::vector<CaseSummary> summaries;  ///< one per case; empty for a shard
@@ -140,6 +142,8 @@ class CompareStudy {
 
   std::size_t totalRuns() const { return cases_.size() * static_cast<std::size_t>(config_.runs); }
   const std::vector<CompareCase>& cases() const { return cases_; }
+  /// Per world (config order), the content of its files, taken when the study loaded it.
+  const std::vector<std::vector<FileDigest>>& worldDigests() const { return world_digests_; }
 
   /// Every run, or only config.shard's runs (then without summaries).
   CompareResults run(const CompareProgress& progress = {}) const;
@@ -152,6 +156,7 @@ class CompareStudy {
  private:
   CompareConfig config_;
   std::vector<std::shared_ptr<const World>> worlds_;
+  std::vector<std::vector<FileDigest>> world_digests_;
   std::vector<CompareCase> cases_;
   std::set<std::string> thresholded_;  ///< planners that get the reference as cost_threshold
 

@@ -5,16 +5,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include <string>
-
 #include "planning/evaluation/compare.h"
+#include "planning/evaluation/strict_json.h"
 
 namespace limbic {
 
 /// Every field but `shard`.
 nlohmann::json compareConfigJson(const CompareConfig& config);
-/// The inverse of compareConfigJson; throws std::invalid_argument naming `file` for a missing
-/// or mistyped field.
-CompareConfig compareConfigFromJson(const nlohmann::json& json, const std::string& file);
+/// The inverse of compareConfigJson, strictly: every field present with its type and range
+/// (runs and jobs >= 1, times in [0, kMaxTimeLimit_s]), no other key; else
+/// std::invalid_argument naming the field under `at`.
+CompareConfig compareConfigFromJson(const nlohmann::json& json, const JsonPlace& at);
 
 }  // namespace limbic

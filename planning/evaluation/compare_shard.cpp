@@ -7,36 +7,25 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "planning/evaluation/build_info.h"
 #include "planning/evaluation/compare_config_json.h"
+#include "planning/evaluation/compare_shard_json.h"
+#include "planning/evaluation/strict_json.h"
 
 namespace limbic {
 namespace {
 
 using nlohmann::json;
 
-constexpr const char* kShardKind = "limbic compare shard";
+/// An exact solution starts on the query's start (planners copy it); this absorbs rounding.
+constexpr double kOnEndpoint_m = 1e-9;
 
 json optionalNumber(const std::optional<double>& value) {
   if (!value || !std::isfinite(*value)) return nullptr;
   return *value;
-}
-
-std::optional<double> readOptional(const json& value) {
-  if (value.is_null()) return std::nullopt;
-  return value.get<double>();
-}
-
-PlannerStatus statusFromString(const std::string& text) {
-  for (const PlannerStatus status :
-       {PlannerStatus::kExactSolution, PlannerStatus::kApproximateSolution,
-        PlannerStatus::kTimeout, PlannerStatus::kStopped, PlannerStatus::kInfeasible,
-        PlannerStatus::kInvalidInput}) {
-    if (toString(status) == text) return status;
-  }
-  throw std::invalid_argument("unknown status '" + text + "'");
 }
 
 // Doubles are written shortest-round-trip (nlohmann), so a merged path is bit-identical.
@@ -57,163 +46,181 @@ json runJson(const CompareRun& run) {
           {"counters", stats.counters}};
 }
 
-CompareRun runFromJson(const json& value) {
-  CompareRun run;
-  run.case_index = value.at("case").get<std::size_t>();
-  run.run = value.at("run").get<int>();
-  run.seed = value.at("seed").get<std::uint64_t>();
-  run.result.status = statusFromString(value.at("status").get<std::string>());
-  for (const json& p : value.at("path_m")) {
-    run.result.path.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(),
-                                 p.at(2).get<double>());
+json digestsJson(const std::vector<std::vector<FileDigest>>& worlds) {
+  json list = json::array();
+  for (const std::vector<FileDigest>& world : worlds) {
+    json files = json::array();
+    for (const FileDigest& file : world) files.push_back({{"file", file.file}, {"sha256", file.sha256}});
+    list.push_back(std::move(files));
   }
-  PlannerStats& stats = run.result.stats;
-  stats.planning_time_s = value.at("planning_time_s").get<double>();
-  stats.collision_checks = value.at("collision_checks").get<std::uint64_t>();
-  stats.iterations = value.at("iterations").get<std::uint64_t>();
-  stats.raw_length_m = readOptional(value.at("raw_length_m"));
-  stats.time_to_cost_threshold_s = readOptional(value.at("time_to_cost_threshold_s"));
-  stats.counters = value.at("counters").get<std::map<std::string, double>>();
-  return run;
+  return list;
 }
 
-/// One shard file as read, with what identifies its study.
-struct ShardFile {
-  std::string file;
-  CompareShard shard;
-  json study;  ///< config but jobs, and the build: equal across one study's shards
-  CompareConfig config;
-  std::vector<CompareRun> runs;
-  std::time_t started = 0;
-  double wall_time_s = 0.0;
-};
-
-json studyIdentity(const json& shard_json) {
-  json study = shard_json.at("config");
-  study.erase("jobs");  // a shard may use any number of threads
-  return {{"config", study},
-          {"limbic_version", shard_json.at("limbic_version")},
-          {"git_commit", shard_json.at("git_commit")}};
-}
-
-ShardFile readShard(const std::string& file) {
+CompareShardFile readShardFile(const std::string& file) {
   std::ifstream in(file);
   if (!in) {
     throw std::invalid_argument(file + ": cannot read (is it a `limbic compare --shard` --out "
                                 "folder?)");
   }
-  ShardFile shard;
-  shard.file = file;
-  try {
-    const json value = json::parse(in);
-    if (value.at("kind") != kShardKind) throw std::invalid_argument("not a compare shard");
-    if (value.at("schema_version") != kOutputSchemaVersion) {
-      throw std::invalid_argument("schema_version " + value.at("schema_version").dump() +
-                                  ", this limbic reads " + std::to_string(kOutputSchemaVersion));
-    }
-    shard.shard.index = value.at("shard").at("index").get<int>();
-    shard.shard.count = value.at("shard").at("count").get<int>();
-    if (shard.shard.count < 1 || shard.shard.index < 1 || shard.shard.index > shard.shard.count) {
-      throw std::invalid_argument("shard " + value.at("shard").dump() + " out of range");
-    }
-    shard.study = studyIdentity(value);
-    shard.config = compareConfigFromJson(value.at("config"), file);
-    shard.started = value.at("started_unix_s").get<std::time_t>();
-    shard.wall_time_s = value.at("wall_time_s").get<double>();
-    for (const json& run : value.at("runs")) shard.runs.push_back(runFromJson(run));
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(file + ": malformed shard file (" + std::string(e.what()) + ")");
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    if (what.rfind(file, 0) == 0) throw;
-    throw std::invalid_argument(file + ": malformed shard file (" + what + ")");
+  return parseCompareShard(in, file);
+}
+
+/// What every shard of one study has in common but the worlds' content: config but jobs
+/// (a shard may use any number of threads) and the build.
+json studyIdentity(const CompareShardFile& shard) {
+  json config = compareConfigJson(shard.config);
+  config.erase("jobs");
+  return {{"config", config},
+          {"limbic_version", shard.limbic_version},
+          {"git_commit", shard.git_commit}};
+}
+
+/// Throws, naming the world and its first differing file, unless `seen` equals `recorded`.
+void requireSameWorlds(const CompareShardFile& shard,
+                       const std::vector<std::vector<FileDigest>>& seen, const std::string& than) {
+  for (std::size_t w = 0; w < shard.world_digests.size(); ++w) {
+    const std::vector<FileDigest>& recorded = shard.world_digests[w];
+    if (recorded == seen.at(w)) continue;
+    const auto differs = std::mismatch(recorded.begin(), recorded.end(), seen[w].begin(), seen[w].end());
+    const std::string file = differs.first != recorded.end() ? differs.first->file
+                                                             : differs.second->file;
+    (JsonPlace(shard.file) / "world_digests" / w)
+        .fail("world " + shard.config.world_files[w] + " " + than + " (" + file + " differs)");
   }
-  return shard;
 }
 
 /// The shards as given, in shard order; each of 1..N exactly once, all of one study.
-std::vector<ShardFile> checkedShards(std::vector<ShardFile> shards) {
-  const ShardFile& first = shards.front();
-  std::vector<const ShardFile*> by_index(static_cast<std::size_t>(first.shard.count), nullptr);
-  for (const ShardFile& shard : shards) {
+std::vector<CompareShardFile> checkedShards(std::vector<CompareShardFile> shards) {
+  const CompareShardFile& first = shards.front();
+  const json study = studyIdentity(first);
+  std::map<int, const CompareShardFile*> by_index;  // not sized by a count the file claims
+  for (const CompareShardFile& shard : shards) {
     if (shard.shard.count != first.shard.count) {
       throw std::invalid_argument(shard.file + ": shard of " + std::to_string(shard.shard.count) +
                                   ", but " + first.file + " is a shard of " +
                                   std::to_string(first.shard.count));
     }
-    if (shard.study != first.study) {
+    if (studyIdentity(shard) != study) {
       throw std::invalid_argument(shard.file + ": from a different study than " + first.file +
                                   " (configuration or limbic build differ)");
     }
-    const ShardFile*& slot = by_index[static_cast<std::size_t>(shard.shard.index - 1)];
-    if (slot) {
+    requireSameWorlds(shard, first.world_digests, "was not the same as for " + first.file);
+    const auto slot = by_index.emplace(shard.shard.index, &shard);
+    if (!slot.second) {
       throw std::invalid_argument(shard.file + ": shard " + std::to_string(shard.shard.index) +
                                   "/" + std::to_string(shard.shard.count) +
-                                  " is also given as " + slot->file);
+                                  " is also given as " + slot.first->second->file);
     }
-    slot = &shard;
   }
-  for (std::size_t k = 0; k < by_index.size(); ++k) {
-    if (!by_index[k]) {
-      throw std::invalid_argument("shard " + std::to_string(k + 1) + "/" +
-                                  std::to_string(by_index.size()) + " of " + first.file +
+  for (int k = 1; k <= first.shard.count; ++k) {  // stops at the first gap: files + 1 at most
+    if (!by_index.count(k)) {
+      throw std::invalid_argument("shard " + std::to_string(k) + "/" +
+                                  std::to_string(first.shard.count) + " of " + first.file +
                                   "'s study is missing");
     }
   }
-  std::sort(shards.begin(), shards.end(), [](const ShardFile& a, const ShardFile& b) {
+  std::sort(shards.begin(), shards.end(), [](const CompareShardFile& a, const CompareShardFile& b) {
     return a.shard.index < b.shard.index;
   });
   return shards;
 }
 
-}  // namespace
-
-json compareConfigJson(const CompareConfig& config) {
-  json planner_params = json::object();
-  for (const auto& entry : config.planner_params) planner_params[entry.first] = entry.second;
-  return {{"worlds", config.world_files},
-          {"planners", config.planners},
-          {"planner_params", planner_params},
-          {"runs", config.runs},
-          {"time_limit_s", config.time_limit_s},
-          {"planner_time_limits_s", config.planner_time_limits_s},
-          {"goal_tolerance_m", config.goal_tolerance_m},
-          {"seed", config.seed},
-          {"jobs", config.jobs},
-          {"simplify", config.simplify},
-          {"time_to_length_of", config.time_to_length_of.empty()
-                                    ? json(nullptr)
-                                    : json(config.time_to_length_of)}};
+std::string pointText(const Eigen::Vector3d& p) {
+  std::ostringstream text;
+  text << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return text.str();
 }
 
-CompareConfig compareConfigFromJson(const json& value, const std::string& file) {
-  try {
-    CompareConfig config;
-    config.world_files = value.at("worlds").get<std::vector<std::string>>();
-    config.planners = value.at("planners").get<std::vector<std::string>>();
-    config.planner_params =
-        value.at("planner_params").get<std::map<std::string, PlannerParams>>();
-    config.runs = value.at("runs").get<int>();
-    config.time_limit_s = value.at("time_limit_s").get<double>();
-    config.planner_time_limits_s =
-        value.at("planner_time_limits_s").get<std::map<std::string, double>>();
-    config.goal_tolerance_m = value.at("goal_tolerance_m").get<double>();
-    config.seed = value.at("seed").get<std::uint64_t>();
-    config.jobs = value.at("jobs").get<int>();
-    config.simplify = value.at("simplify").get<bool>();
-    const json& reference = value.at("time_to_length_of");
-    config.time_to_length_of = reference.is_null() ? "" : reference.get<std::string>();
-    return config;
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(file + ": malformed config (" + std::string(e.what()) + ")");
+/// An exact solution as the planners guarantee it: start to goal, every segment free under
+/// the study's own checker.
+void requireValidSolution(const Path& path, const CompareCase& c, const JsonPlace& at) {
+  if (path.empty()) at.fail("empty, but the run's status is exact_solution");
+  if ((path.front() - c.problem.start).norm() > kOnEndpoint_m) {
+    (at / 0).fail("an exact_solution must start at the query's start " + pointText(c.problem.start));
+  }
+  if ((path.back() - c.problem.goal).norm() > c.problem.goal_tolerance_m + kOnEndpoint_m) {
+    (at / (path.size() - 1))
+        .fail("an exact_solution must end within the goal tolerance of " + pointText(c.problem.goal));
+  }
+  if (const std::optional<PathViolation> violation = c.problem.checker->validatePath(path)) {
+    const bool outside = violation->reason == PathViolation::Reason::kOutOfBounds;
+    (at / violation->segment)
+        .fail("an exact_solution, but its path " + std::string(outside ? "leaves the bounds" : "collides") +
+              " at " + pointText(violation->point) + " (segment " +
+              std::to_string(violation->segment) + ")");
   }
 }
+
+/// One run checked against the study; returns its index among the shard's runs.
+std::size_t checkRun(const CompareRun& run, const JsonPlace& at, const CompareStudy& study,
+                     const CompareShardFile& shard) {
+  const std::vector<CompareCase>& cases = study.cases();
+  if (run.case_index >= cases.size()) {
+    (at / "case").fail("no such case: the study has " + std::to_string(cases.size()));
+  }
+  const auto runs = static_cast<std::size_t>(shard.config.runs);
+  const std::size_t position = run.case_index * runs + static_cast<std::size_t>(run.run);
+  if (!inShard(position, shard.shard)) {
+    at.fail("run " + std::to_string(run.run) + " of case " + std::to_string(run.case_index) +
+            " does not belong to shard " + std::to_string(shard.shard.index));
+  }
+  if (run.seed != shard.config.seed + static_cast<std::uint64_t>(run.run)) {
+    (at / "seed").fail("must be the study's seed + run, " +
+                       std::to_string(shard.config.seed + static_cast<std::uint64_t>(run.run)));
+  }
+  const CompareCase& c = cases[run.case_index];
+  if (run.result.stats.planning_time_s > c.problem.time_limit_s + kShardPlanningTimeSlack_s) {
+    std::ostringstream why;
+    why << "more than the case's time limit " << c.problem.time_limit_s << " s + "
+        << kShardPlanningTimeSlack_s << " s";
+    (at / "planning_time_s").fail(why.str());
+  }
+  const Bounds& bounds = c.problem.checker->world().bounds();
+  for (std::size_t i = 0; i < run.result.path.size(); ++i) {
+    if (!bounds.contains(run.result.path[i])) {
+      (at / "path_m" / i).fail("outside the world's bounds");
+    }
+  }
+  if (run.result.success()) requireValidSolution(run.result.path, c, at / "path_m");
+  if (run.result.status == PlannerStatus::kApproximateSolution && run.result.path.empty()) {
+    (at / "path_m").fail("empty, but the run's status is approximate_solution");
+  }
+  return position / static_cast<std::size_t>(shard.shard.count);
+}
+
+/// The shard's runs, each checked against the study, and exactly the runs the shard owns.
+void appendCheckedRuns(const CompareShardFile& shard, const CompareStudy& study,
+                       std::vector<CompareRun>& runs) {
+  const std::size_t total = study.totalRuns();
+  const auto count = static_cast<std::size_t>(shard.shard.count);
+  const auto index = static_cast<std::size_t>(shard.shard.index);
+  if (count > total) {
+    (JsonPlace(shard.file) / "shard" / "count")
+        .fail(std::to_string(count) + " shards, but the study has " + std::to_string(total) +
+              " runs");
+  }
+  const std::size_t expected = (total - index) / count + 1;
+  const JsonPlace at = JsonPlace(shard.file) / "runs";
+  if (shard.runs.size() != expected) {
+    at.fail(std::to_string(shard.runs.size()) + " runs, but shard " + std::to_string(index) +
+            "/" + std::to_string(count) + " of this study has " + std::to_string(expected));
+  }
+  std::vector<bool> seen(expected, false);
+  for (std::size_t i = 0; i < shard.runs.size(); ++i) {
+    const std::size_t slot = checkRun(shard.runs[i], at / i, study, shard);
+    if (seen[slot]) (at / i).fail("the same run is given twice");
+    seen[slot] = true;
+    runs.push_back(shard.runs[i]);
+  }
+}
+
+}  // namespace
 
 void writeCompareShard(const CompareResults& results, const std::string& file) {
   if (!results.config.shard) throw std::invalid_argument("writeCompareShard: not a shard");
   json runs = json::array();
   for (const CompareRun& run : results.runs) runs.push_back(runJson(run));
-  const json value = {{"kind", kShardKind},
+  const json value = {{"kind", "limbic compare shard"},
                       {"schema_version", kOutputSchemaVersion},
                       {"limbic_version", limbicVersion()},
                       {"git_commit", limbicGitCommit()},
@@ -221,6 +228,7 @@ void writeCompareShard(const CompareResults& results, const std::string& file) {
                        {{"index", results.config.shard->index},
                         {"count", results.config.shard->count}}},
                       {"config", compareConfigJson(results.config)},
+                      {"world_digests", digestsJson(results.world_digests)},
                       {"started_unix_s", results.started},
                       {"wall_time_s", results.wall_time_s},
                       {"runs", std::move(runs)}};
@@ -231,33 +239,24 @@ void writeCompareShard(const CompareResults& results, const std::string& file) {
 
 CompareResults mergeCompareShards(const std::vector<std::string>& files) {
   if (files.empty()) throw std::invalid_argument("merge: no shard folder given");
-  std::vector<ShardFile> read;
-  for (const std::string& file : files) read.push_back(readShard(file));
-  const std::vector<ShardFile> shards = checkedShards(std::move(read));
+  std::vector<CompareShardFile> read;
+  for (const std::string& file : files) read.push_back(readShardFile(file));
+  const std::vector<CompareShardFile> shards = checkedShards(std::move(read));
+  const CompareShardFile& first = shards.front();
 
+  // The study as the shards ran it, loaded again here: its worlds must still be what they were.
+  const CompareStudy study(first.config);
+  requireSameWorlds(first, study.worldDigests(), "changed since the shard ran");
   std::vector<CompareRun> runs;
-  std::time_t started = shards.front().started;
+  std::time_t started = first.started;
   std::time_t ended = started;
-  for (const ShardFile& shard : shards) {
+  for (const CompareShardFile& shard : shards) {
     started = std::min(started, shard.started);
     ended = std::max(ended, shard.started + static_cast<std::time_t>(std::ceil(shard.wall_time_s)));
-    for (const CompareRun& run : shard.runs) {
-      const std::size_t position =
-          run.case_index * static_cast<std::size_t>(shard.config.runs) +
-          static_cast<std::size_t>(std::max(run.run, 0));
-      if (!inShard(position, shard.shard)) {
-        throw std::invalid_argument(shard.file + ": run " + std::to_string(run.run) +
-                                    " of case " + std::to_string(run.case_index) +
-                                    " does not belong to shard " +
-                                    std::to_string(shard.shard.index));
-      }
-      runs.push_back(run);
-    }
+    appendCheckedRuns(shard, study, runs);
   }
-  // The study as shard 1 saw it, loaded again here; the runs say which world files they need.
-  const CompareStudy study(shards.front().config);
   return study.assemble(std::move(runs), started, static_cast<double>(ended - started),
-                        shards.front().file);
+                        first.file);
 }
 
 }  // namespace limbic

@@ -8,7 +8,16 @@
 /// same wherever it ran.
 ///
 /// A shard file holds the study's configuration (world files by path: merge loads them again),
-/// the shard, the limbic build that ran it, and per run its status, path and planner stats.
+/// the SHA-256 of every file each world was loaded from, the shard, the limbic build that ran
+/// it, and per run its status, path and planner stats.
+///
+/// A shard file is untrusted input: merge reads it strictly (compare_shard_json.h), requires the
+/// worlds to be byte for byte what the shards saw, and checks every run against the study it
+/// loads: its case, seed and shard, a planning time within the case's limit plus
+/// kShardPlanningTimeSlack_s, waypoints inside the world's bounds, and for an exact_solution a
+/// path from the start to the goal region that the study's CollisionChecker validates.
+/// A run that fails any of these refuses the whole merge (one wrong run would change the
+/// figures of its case); path metrics are measured again from the paths, never read.
 
 #include <string>
 #include <vector>
@@ -17,6 +26,10 @@
 
 namespace limbic {
 
+/// How far a run's planning time may exceed its time limit (the planners stop at their next
+/// check of the limit, then simplify and validate the path).
+inline constexpr double kShardPlanningTimeSlack_s = 60.0;
+
 /// The file name of a shard's output in its --out folder.
 inline constexpr const char* kCompareShardFile = "shard.json";
 
@@ -24,9 +37,10 @@ inline constexpr const char* kCompareShardFile = "shard.json";
 void writeCompareShard(const CompareResults& results, const std::string& file);
 
 /// Reads the shard files of one study and assembles its results. Throws std::invalid_argument,
-/// naming the file, for a file that is missing or malformed, shards of different studies (other
-/// configuration, shard count or limbic build), a shard given twice or missing, or world files
-/// that no longer load.
+/// naming the file (and the field, as a JSON pointer), for a file that is missing or malformed,
+/// shards of different studies (other configuration, shard count, limbic build or world
+/// content), a shard given twice or missing, world files that no longer load or whose content
+/// changed, or a run that fails the checks above.
 CompareResults mergeCompareShards(const std::vector<std::string>& files);
 
 }  // namespace limbic

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +14,7 @@
 #include <stdexcept>
 
 #include "planning/evaluation/compare.h"
+#include "planning/evaluation/golden_json.h"
 #include "planning/planner.h"
 
 namespace limbic {
@@ -23,58 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr double kDefaultMinSuccessRate = 1.0;
-constexpr double kDefaultLengthTolerance = 0.25;
-constexpr std::int64_t kMaxRuns = 10'000;
 /// The fine check samples four times as densely as CollisionChecker::segmentFree must.
 constexpr double kFineSamplesPerRadius = 8.0;
-
-/// nlohmann's parser keeps the last of two equal keys; a golden file means one of them.
-class DuplicateKeyGuard {
- public:
-  explicit DuplicateKeyGuard(std::string where) : where_(std::move(where)) {}
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) keys_.emplace_back();
-    if (event == json::parse_event_t::object_end) keys_.pop_back();
-    if (event == json::parse_event_t::key && !keys_.back().insert(parsed.get<std::string>()).second) {
-      throw std::invalid_argument(where_ + ": key '" + parsed.get<std::string>() +
-                                  "' given twice");
-    }
-    return true;
-  }
-
- private:
-  std::string where_;
-  std::vector<std::set<std::string>> keys_;
-};
-
-json readJson(const fs::path& file) {
-  if (fs::is_directory(file)) throw std::invalid_argument(file.string() + ": is a directory");
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("cannot read " + file.string());
-  try {
-    return json::parse(in, DuplicateKeyGuard(file.string()));
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(file.string() + ": not valid JSON (" + e.what() + ")");
-  }
-}
-
-template <typename T>
-T field(const json& object, const std::string& key, const std::string& where) {
-  if (!object.is_object() || !object.contains(key)) {
-    throw std::invalid_argument(where + ": missing field '" + key + "'");
-  }
-  try {
-    return object.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw std::invalid_argument(where + ": field '" + key + "' has the wrong type");
-  }
-}
-
-template <typename T>
-T optionalField(const json& object, const std::string& key, T fallback, const std::string& where) {
-  return object.contains(key) ? field<T>(object, key, where) : fallback;
-}
 
 std::vector<fs::path> goldenFiles(const std::string& dir) {
   if (!fs::is_directory(dir)) throw std::invalid_argument("--golden: no folder " + dir);
@@ -85,57 +35,6 @@ std::vector<fs::path> goldenFiles(const std::string& dir) {
   if (files.empty()) throw std::invalid_argument("--golden: no *.json file in " + dir);
   std::sort(files.begin(), files.end());
   return files;
-}
-
-/// A misspelt key ("min_sucess_rate") would silently loosen the expectation it meant to set.
-void requireKnownKeys(const json& object, std::initializer_list<const char*> known,
-                      const std::string& where) {
-  if (!object.is_object()) throw std::invalid_argument(where + ": expected an object");
-  for (const auto& [key, value] : object.items()) {
-    const bool listed = std::any_of(known.begin(), known.end(),
-                                    [&key = key](const char* k) { return key == k; });
-    if (!listed) throw std::invalid_argument(where + ": unknown key '" + key + "'");
-  }
-}
-
-CompareConfig studyConfig(const json& golden, const fs::path& file) {
-  const std::string where = file.string();
-  requireKnownKeys(golden, {"world", "runs", "seed", "time_limit_s", "planners", "cases"}, where);
-  if (!field<json>(golden, "runs", where).is_number_integer()) {
-    throw std::invalid_argument(where + ": field 'runs' must be an integer");
-  }
-  if (const auto runs = field<std::int64_t>(golden, "runs", where); runs > kMaxRuns) {
-    throw std::invalid_argument(where + ": field 'runs' must be at most " +
-                                std::to_string(kMaxRuns));
-  }
-  CompareConfig config;
-  config.world_files = {(file.parent_path() / field<std::string>(golden, "world", where))
-                            .lexically_normal()
-                            .string()};
-  config.runs = field<int>(golden, "runs", where);
-  if (config.runs < 1) {
-    throw std::invalid_argument(where + ": field 'runs' must be at least 1, got " +
-                                std::to_string(config.runs));
-  }
-  if (!field<json>(golden, "seed", where).is_number_unsigned()) {
-    throw std::invalid_argument(where + ": field 'seed' must be an integer >= 0");
-  }
-  config.seed = field<std::uint64_t>(golden, "seed", where);
-  config.time_limit_s = field<double>(golden, "time_limit_s", where);
-  if (!(config.time_limit_s > 0.0) || config.time_limit_s > kMaxTimeLimit_s) {
-    std::ostringstream why;
-    why << where << ": field 'time_limit_s' must be > 0 and at most " << kMaxTimeLimit_s << " s";
-    throw std::invalid_argument(why.str());
-  }
-  const json planners = field<json>(golden, "planners", where);
-  if (!planners.is_object() || planners.empty()) {
-    throw std::invalid_argument(where + ": field 'planners' must map planner names to params");
-  }
-  for (const auto& [name, params] : planners.items()) {
-    config.planners.push_back(name);
-    config.planner_params[name] = field<PlannerParams>(planners, name, where + ": planners");
-  }
-  return config;
 }
 
 /// First sample of the path that a second checker, sampling at radius / 8, finds in collision.
@@ -161,9 +60,10 @@ std::string fineCheckFailure(const CollisionChecker& fine, const Path& path) {
   return {};
 }
 
-const json* findCase(const json& cases, const std::string& query, const std::string& planner) {
-  for (const json& c : cases) {
-    if (c.value("query", "") == query && c.value("planner", "") == planner) return &c;
+const GoldenCase* findCase(const std::vector<GoldenCase>& cases, const std::string& query,
+                           const std::string& planner) {
+  for (const GoldenCase& c : cases) {
+    if (c.query == query && c.planner == planner) return &c;
   }
   return nullptr;
 }
@@ -188,44 +88,13 @@ std::string judge(const RegressCaseResult& r, double min_success_rate,
   return {};
 }
 
-void requireFraction(const json& c, const char* key, double lo, double hi,
-                     const std::string& where) {
-  if (!c.contains(key)) return;
-  const double value = field<double>(c, key, where);
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream why;
-    why << where << ": field '" << key << "' must lie in [" << lo << ", " << hi << "], got "
-        << value;
-    throw std::invalid_argument(why.str());
-  }
-}
-
-/// Every stored case is read before any planning, so a typo costs no run.
-void requireValidCases(const json& cases, const std::string& file) {
-  if (!cases.is_array()) throw std::invalid_argument(file + ": field 'cases' must be a list");
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const std::string where = file + ": cases[" + std::to_string(i) + "]";
-    const json& c = cases[i];
-    requireKnownKeys(c, {"query", "planner", "min_success_rate", "median_length_m", "length_tolerance"},
-                     where);
-    field<std::string>(c, "query", where);
-    field<std::string>(c, "planner", where);
-    requireFraction(c, "min_success_rate", 0.0, 1.0, where);
-    requireFraction(c, "length_tolerance", 0.0, 10.0, where);
-    const double length_m = field<double>(c, "median_length_m", where);
-    if (!(length_m > 0.0) || !std::isfinite(length_m)) {
-      throw std::invalid_argument(where + ": field 'median_length_m' must be a length > 0");
-    }
-  }
-}
-
 /// Every stored case names one query and planner of the study, once: a case that matches
 /// nothing would be dropped without a word.
-void requireCasesInStudy(const json& cases, const CompareStudy& study, const std::string& file) {
+void requireCasesInStudy(const std::vector<GoldenCase>& cases, const CompareStudy& study,
+                         const std::string& file) {
   std::set<std::pair<std::string, std::string>> seen;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const std::pair<std::string, std::string> key{cases[i].at("query").get<std::string>(),
-                                                  cases[i].at("planner").get<std::string>()};
+    const std::pair<std::string, std::string> key{cases[i].query, cases[i].planner};
     const bool in_study = std::any_of(
         study.cases().begin(), study.cases().end(),
         [&key](const CompareCase& c) { return c.query == key.first && c.planner == key.second; });
@@ -239,7 +108,8 @@ void requireCasesInStudy(const json& cases, const CompareStudy& study, const std
 }
 
 /// The study of one golden file; its input errors are reported under the file's name.
-CompareResults runStudy(const CompareConfig& config, const json& cases, const fs::path& file) {
+CompareResults runStudy(const CompareConfig& config, const std::vector<GoldenCase>& cases,
+                        const fs::path& file) {
   std::optional<CompareStudy> study;
   try {
     study.emplace(config);
@@ -252,12 +122,9 @@ CompareResults runStudy(const CompareConfig& config, const json& cases, const fs
 
 /// Runs one golden file; with `update`, rewrites its cases from the measurement.
 std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool update) {
-  json golden = readJson(file);
-  CompareConfig config = studyConfig(golden, file);
-  config.jobs = jobs;
-  const json cases = optionalField<json>(golden, "cases", json::array(), file.string());
-  requireValidCases(cases, file.string());
-  const CompareResults results = runStudy(config, cases, file);
+  GoldenFile golden = readGoldenFile(file);
+  golden.config.jobs = jobs;
+  const CompareResults results = runStudy(golden.config, golden.cases, file);
   json updated_cases = json::array();
   std::map<double, std::shared_ptr<const CollisionChecker>> fine_checkers;
 
@@ -271,14 +138,9 @@ std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool 
     r.planner = c.planner;
     r.success_rate = summary.success_rate;
     r.median_length_m = summary.length_m.median;
-    const json* expected = findCase(cases, c.query, c.planner);
-    const std::string where = file.string() + ": case " + c.query + "/" + c.planner;
-    const double min_success_rate =
-        expected ? optionalField(*expected, "min_success_rate", kDefaultMinSuccessRate, where)
-                 : kDefaultMinSuccessRate;
-    r.length_tolerance =
-        expected ? optionalField(*expected, "length_tolerance", kDefaultLengthTolerance, where)
-                 : kDefaultLengthTolerance;
+    const GoldenCase* expected = findCase(golden.cases, c.query, c.planner);
+    const double min_success_rate = expected ? expected->min_success_rate : kDefaultMinSuccessRate;
+    r.length_tolerance = expected ? expected->length_tolerance : kDefaultLengthTolerance;
     std::vector<const CompareRun*> runs;
     for (const CompareRun& run : results.runs) {
       if (run.case_index == summary.case_index) runs.push_back(&run);
@@ -286,7 +148,7 @@ std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool 
     if (!expected) {
       r.failure = "no expectation stored (run limbic regress --update)";
     } else {
-      r.expected_length_m = field<double>(*expected, "median_length_m", where);
+      r.expected_length_m = expected->median_length_m;
       const double radius_m = c.problem.checker->body().radius_m;
       auto& fine = fine_checkers[radius_m];
       if (!fine) {
@@ -304,10 +166,10 @@ std::vector<RegressCaseResult> regressFile(const fs::path& file, int jobs, bool 
                              {"length_tolerance", r.length_tolerance}});
   }
   if (update) {
-    golden["cases"] = updated_cases;
+    golden.json["cases"] = updated_cases;
     std::ofstream out(file);
     if (!out) throw std::invalid_argument("cannot write " + file.string());
-    out << golden.dump(2) << '\n';
+    out << golden.json.dump(2) << '\n';
   }
   return outcomes;
 }

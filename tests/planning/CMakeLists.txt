@@ -10,7 +10,7 @@ limbic_add_test(test_benchmark_log SOURCES test_benchmark_log.cpp LIBS limbic::p
 target_compile_definitions(test_benchmark_log PRIVATE
   LIMBIC_PYTHON="$<$<BOOL:${Python3_Interpreter_FOUND}>:${Python3_EXECUTABLE}>")
 limbic_add_test(test_compare SOURCES test_compare.cpp LIBS limbic::planning nlohmann_json::nlohmann_json)
-limbic_add_test(test_compare_shard SOURCES test_compare_shard.cpp LIBS limbic::planning)
+limbic_add_test(test_compare_shard SOURCES test_compare_shard.cpp LIBS limbic::planning nlohmann_json::nlohmann_json)
 limbic_add_test(test_regress SOURCES test_regress.cpp LIBS limbic::planning nlohmann_json::nlohmann_json)
 # The shipped expectations, through the CLI: exits 3 naming the case when a planner regresses.
 add_test(NAME regress_golden

@@ -1,8 +1,12 @@
 // A study split into shards and merged again: the same outputs as one process (times apart),
 // shard K's runs exactly those of K, and shards that do not make one study refused by name.
+// A shard is untrusted input: every class of tampering (a path through an obstacle, a changed
+// world or mesh, a bad number, an empty path, an unknown or repeated key, a fractional index,
+// a huge count) refuses the merge naming the file and the field.
 #include "planning/evaluation/compare_shard.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -175,10 +179,171 @@ TEST(CompareShard, MergeRefusesShardsThatAreNotOneWholeStudy) {
 
   const std::string malformed = (dir / "malformed.json").string();
   std::ofstream(malformed) << "{\"kind\": \"limbic compare shard\", \"runs\": [";
-  expectInvalid([&] { mergeCompareShards({malformed}); }, malformed + ": malformed");
+  expectInvalid([&] { mergeCompareShards({malformed}); }, malformed + ": not valid JSON");
   const std::string foreign = (dir / "foreign.json").string();
   std::ofstream(foreign) << "{\"cases\": []}";
-  expectInvalid([&] { mergeCompareShards({foreign}); }, foreign + ": malformed");
+  expectInvalid([&] { mergeCompareShards({foreign}); }, foreign + ": /cases: unknown key");
+}
+
+/// One shard 1/1 of rrtconnect on a private copy of the window world (so that a test may
+/// edit the world or its mesh), and what tampering with it does to the merge.
+class TamperedShard : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = freshTempDir("tampered_shard");
+    fs::create_directories(dir_ / "world" / "meshes");
+    const fs::path source = fs::path(LIMBIC_SOURCE_DIR) / "worlds";
+    fs::copy_file(source / "window.yaml", world_file());
+    fs::copy_file(source / "meshes" / "window_wall.obj", mesh_file());
+    CompareConfig config;
+    config.world_files = {world_file().string()};
+    config.planners = {"rrtconnect"};
+    config.runs = 2;
+    config.time_limit_s = 30.0;
+    original_ = writeShard(config, 1, 1, dir_ / "original");
+    std::ifstream in(original_);
+    shard_ = nlohmann::json::parse(in);
+    ASSERT_NO_THROW(mergeCompareShards({original_}));
+  }
+
+  fs::path world_file() const { return dir_ / "world" / "window.yaml"; }
+  fs::path mesh_file() const { return dir_ / "world" / "meshes" / "window_wall.obj"; }
+
+  /// The shard with `edit` applied, written to a file of its own.
+  std::string edited(const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json shard = shard_;
+    edit(shard);
+    return writeText(shard.dump());
+  }
+  std::string writeText(const std::string& text) {
+    const std::string file = (dir_ / ("edited_" + std::to_string(++edits_) + ".json")).string();
+    std::ofstream(file) << text;
+    return file;
+  }
+  /// The merge of `file` alone is refused with one line naming it and `field`.
+  void expectRefused(const std::string& file, const std::string& field, const std::string& why) {
+    expectInvalid([&] { mergeCompareShards({file}); }, file + ": " + field);
+    expectInvalid([&] { mergeCompareShards({file}); }, why);
+  }
+
+  fs::path dir_;
+  std::string original_;
+  nlohmann::json shard_;
+  int edits_ = 0;
+};
+
+TEST_F(TamperedShard, AnExactSolutionThroughTheWallIsRefused) {
+  const std::string file = edited([](nlohmann::json& shard) {
+    nlohmann::json& run = shard["runs"][0];
+    run["status"] = "exact_solution";
+    run["path_m"] = {{2, 4, 1.2}, {18, 4, 1.2}};  // the window world's straight line
+  });
+  expectRefused(file, "/runs/0/path_m/0", "an exact_solution, but its path collides");
+}
+
+TEST_F(TamperedShard, AnExactSolutionMustJoinStartAndGoal) {
+  const auto exact = [this](const nlohmann::json& path) {
+    return edited([&path](nlohmann::json& shard) {
+      shard["runs"][0]["status"] = "exact_solution";
+      shard["runs"][0]["path_m"] = path;
+    });
+  };
+  expectRefused(exact(nlohmann::json::array()), "/runs/0/path_m",
+                "empty, but the run's status is exact_solution");
+  expectRefused(exact({{3, 4, 1.2}, {18, 4, 1.2}}), "/runs/0/path_m/0",
+                "must start at the query's start");
+  expectRefused(exact({{2, 4, 1.2}, {2, 5, 1.2}}), "/runs/0/path_m/1",
+                "must end within the goal tolerance");
+}
+
+TEST_F(TamperedShard, AChangedWorldFileIsRefusedNamingTheWorld) {
+  std::ofstream(world_file(), std::ios::app) << "# edited after the shard ran\n";
+  expectRefused(original_, "/world_digests/0",
+                "world " + world_file().string() + " changed since the shard ran (" +
+                    world_file().string() + " differs)");
+}
+
+TEST_F(TamperedShard, AChangedMeshFileIsRefusedNamingTheWorldAndTheMesh) {
+  std::ofstream(mesh_file(), std::ios::app) << "# edited after the shard ran\n";
+  expectRefused(original_, "/world_digests/0",
+                "world " + world_file().string() + " changed since the shard ran (" +
+                    mesh_file().string() + " differs)");
+}
+
+TEST_F(TamperedShard, ABadNumberIsRefusedNamingItsField) {
+  struct Case {
+    std::string pointer;
+    nlohmann::json value;
+    std::string why;
+  };
+  const std::vector<Case> cases = {
+      {"/runs/0/planning_time_s", -1.0, "must be a finite number in [0"},
+      {"/runs/0/planning_time_s", 1e308, "more than the case's time limit 30 s + 60 s"},
+      {"/runs/0/path_m/1/0", 1e308, "must be a finite number in [-1e+06, 1e+06]"},
+      {"/runs/0/path_m/1/2", -1e308, "must be a finite number in [-1e+06, 1e+06]"},
+      {"/runs/0/path_m/1", {2.0, 13.0, 1.2}, "outside the world's bounds"},
+      {"/runs/0/raw_length_m", -2.0, "must be a finite number in [0"},
+      {"/runs/0/collision_checks", -1, "must be an integer >= 0"},
+      {"/runs/0/run", 2, "must be an integer in [0, 1]"},
+      {"/runs/0/seed", 99, "must be the study's seed + run"},
+      {"/runs/0/case", 1, "no such case"},
+      {"/runs/0/status", "solved", "unknown status"},
+      {"/wall_time_s", -1.0, "must be a finite number in [0"},
+      {"/started_unix_s", 1e300, "must be an integer in [0"},
+      {"/config/runs", 0, "must be an integer in [1"},
+      {"/config/time_limit_s", "1", "must be a finite number"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.pointer + " = " + c.value.dump());
+    const std::string file = edited([&c](nlohmann::json& shard) {
+      shard[nlohmann::json::json_pointer(c.pointer)] = c.value;
+    });
+    expectRefused(file, c.pointer, c.why);
+  }
+}
+
+TEST_F(TamperedShard, UnknownAndRepeatedKeysAreRefused) {
+  expectRefused(edited([](nlohmann::json& s) { s["runs"][1]["bogus"] = 1; }), "/runs/1/bogus",
+                "unknown key");
+  expectRefused(edited([](nlohmann::json& s) { s.erase("world_digests"); }), "/world_digests",
+                "missing");
+  std::string text = shard_.dump();
+  const std::string seed = "\"seed\":";
+  text.insert(text.find(seed, text.find("\"runs\":[")), seed + "1,");
+  expectRefused(writeText(text), "/runs/0/seed", "key given twice");
+}
+
+TEST_F(TamperedShard, AFractionalShardIndexIsRefused) {
+  expectRefused(edited([](nlohmann::json& s) { s["shard"]["index"] = 1.0; }), "/shard/index",
+                "must be an integer in [1, 1]");
+}
+
+TEST_F(TamperedShard, AHugeShardCountIsRefusedWithoutAllocatingForIt) {
+  // All of the study's runs in shard 1 of 2e9: the other shards are missing.
+  const std::string file = edited([](nlohmann::json& s) { s["shard"]["count"] = 2000000000; });
+  expectInvalid([&] { mergeCompareShards({file}); }, "shard 2/2000000000 of " + file);
+  // Every shard given, but more shards than the study has runs.
+  const std::string one = edited([](nlohmann::json& s) {
+    s["shard"]["count"] = 3;
+    s["runs"] = nlohmann::json::array();
+  });
+  const std::string two = edited([](nlohmann::json& s) {
+    s["shard"] = {{"index", 2}, {"count", 3}};
+    s["runs"] = nlohmann::json::array();
+  });
+  const std::string three = edited([](nlohmann::json& s) {
+    s["shard"] = {{"index", 3}, {"count", 3}};
+    s["runs"] = nlohmann::json::array();
+  });
+  expectInvalid([&] { mergeCompareShards({one, two, three}); },
+                one + ": /shard/count: 3 shards, but the study has 2 runs");
+}
+
+TEST_F(TamperedShard, AShardMissingOrRepeatingARunIsRefused) {
+  expectRefused(edited([](nlohmann::json& s) { s["runs"].erase(1); }), "/runs",
+                "1 runs, but shard 1/1 of this study has 2");
+  expectRefused(edited([](nlohmann::json& s) { s["runs"][1] = s["runs"][0]; }), "/runs/1",
+                "the same run is given twice");
 }
 
 }  // namespace
