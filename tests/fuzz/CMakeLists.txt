@@ -100,3 +100,26 @@ foreach(ext obj stl ply)
                     DICT ${CMAKE_CURRENT_SOURCE_DIR}/mesh.dict
                     DEFINITIONS LIMBIC_FUZZ_MESH_EXTENSION=".${ext}")
 endforeach()
+
+# The JSON files limbic reads back: shard files (`limbic merge`) and golden files (`limbic
+# regress`). Each reader is a unit of its own that needs no OMPL and loads no world, compiled
+# into its target. Seeds: shards written by `limbic compare --shard` (seeds/shard/) and the
+# shipped golden files.
+set(_json_readers ${PROJECT_SOURCE_DIR}/planning/evaluation)
+file(GLOB _shard_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/shard/*)
+limbic_add_fuzzer(fuzz_compare_shard
+                  SOURCES fuzz_compare_shard.cpp ${_json_readers}/compare_shard_json.cpp
+                          ${_json_readers}/compare_config_json.cpp ${_json_readers}/strict_json.cpp
+                          ${PROJECT_SOURCE_DIR}/planning/planner.cpp
+                          ${PROJECT_SOURCE_DIR}/planning/stop_condition.cpp
+                  SEEDS ${_shard_seeds}
+                  DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict)
+file(GLOB _golden_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/golden/*.json)
+limbic_add_fuzzer(fuzz_golden
+                  SOURCES fuzz_golden.cpp ${_json_readers}/golden_json.cpp
+                          ${_json_readers}/strict_json.cpp
+                  SEEDS ${_golden_seeds}
+                  DICT ${CMAKE_CURRENT_SOURCE_DIR}/json.dict)
+foreach(_json_fuzzer fuzz_compare_shard fuzz_golden)
+  target_link_libraries(${_json_fuzzer} PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
