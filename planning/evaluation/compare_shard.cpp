@@ -188,18 +188,14 @@ std::size_t checkRun(const CompareRun& run, const JsonPlace& at, const CompareSt
   return position / static_cast<std::size_t>(shard.shard.count);
 }
 
-/// The shard's runs, each checked against the study, and exactly the runs the shard owns.
+/// The shard's runs, each checked against the study, and exactly the runs the shard owns (none
+/// for a shard beyond the study's runs: a sweep may split a small study into many shards).
 void appendCheckedRuns(const CompareShardFile& shard, const CompareStudy& study,
                        std::vector<CompareRun>& runs) {
   const std::size_t total = study.totalRuns();
   const auto count = static_cast<std::size_t>(shard.shard.count);
   const auto index = static_cast<std::size_t>(shard.shard.index);
-  if (count > total) {
-    (JsonPlace(shard.file) / "shard" / "count")
-        .fail(std::to_string(count) + " shards, but the study has " + std::to_string(total) +
-              " runs");
-  }
-  const std::size_t expected = (total - index) / count + 1;
+  const std::size_t expected = index > total ? 0 : (total - index) / count + 1;
   const JsonPlace at = JsonPlace(shard.file) / "runs";
   if (shard.runs.size() != expected) {
     at.fail(std::to_string(shard.runs.size()) + " runs, but shard " + std::to_string(index) +

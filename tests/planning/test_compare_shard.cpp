@@ -322,21 +322,22 @@ TEST_F(TamperedShard, AHugeShardCountIsRefusedWithoutAllocatingForIt) {
   // All of the study's runs in shard 1 of 2e9: the other shards are missing.
   const std::string file = edited([](nlohmann::json& s) { s["shard"]["count"] = 2000000000; });
   expectInvalid([&] { mergeCompareShards({file}); }, "shard 2/2000000000 of " + file);
-  // Every shard given, but more shards than the study has runs.
-  const std::string one = edited([](nlohmann::json& s) {
-    s["shard"]["count"] = 3;
-    s["runs"] = nlohmann::json::array();
-  });
-  const std::string two = edited([](nlohmann::json& s) {
-    s["shard"] = {{"index", 2}, {"count", 3}};
-    s["runs"] = nlohmann::json::array();
-  });
+  // Every shard given, more shards than the study has runs: shard 3 of 3 has none of them.
+  const auto shard = [this](int index, int runs) {
+    return edited([index, runs](nlohmann::json& s) {
+      s["shard"] = {{"index", index}, {"count", 3}};
+      nlohmann::json mine = nlohmann::json::array();
+      for (int r = 0; r < runs; ++r) mine.push_back(s["runs"][static_cast<std::size_t>(index - 1)]);
+      s["runs"] = mine;
+    });
+  };
+  EXPECT_NO_THROW(mergeCompareShards({shard(1, 1), shard(2, 1), shard(3, 0)}));
   const std::string three = edited([](nlohmann::json& s) {
     s["shard"] = {{"index", 3}, {"count", 3}};
-    s["runs"] = nlohmann::json::array();
+    s["runs"].erase(1);
   });
-  expectInvalid([&] { mergeCompareShards({one, two, three}); },
-                one + ": /shard/count: 3 shards, but the study has 2 runs");
+  expectInvalid([&] { mergeCompareShards({shard(1, 1), shard(2, 1), three}); },
+                three + ": /runs: 1 runs, but shard 3/3 of this study has 0");
 }
 
 TEST_F(TamperedShard, AShardMissingOrRepeatingARunIsRefused) {
