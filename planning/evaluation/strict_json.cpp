@@ -65,6 +65,8 @@ class DuplicateKeyGuard {
 };
 
 std::string shown(const json& value) {
+  // A list or object is named, not printed: printing recurses as deep as the file nests.
+  if (value.is_structured()) return std::string("a ") + (value.is_array() ? "list" : "object");
   std::string text = value.dump();
   constexpr std::size_t kMaxShown = 40;  // a one-line message, whatever the value
   if (text.size() > kMaxShown) text = text.substr(0, kMaxShown) + "...";
