@@ -210,6 +210,15 @@ void appendCheckedRuns(const CompareShardFile& shard, const CompareStudy& study,
   }
 }
 
+/// The study a shard's config describes, loaded now; its errors name the shard file too.
+CompareStudy studyOf(const CompareShardFile& shard) {
+  try {
+    return CompareStudy(shard.config);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(printable(shard.file + ": " + e.what()));
+  }
+}
+
 }  // namespace
 
 void writeCompareShard(const CompareResults& results, const std::string& file) {
@@ -241,7 +250,7 @@ CompareResults mergeCompareShards(const std::vector<std::string>& files) {
   const CompareShardFile& first = shards.front();
 
   // The study as the shards ran it, loaded again here: its worlds must still be what they were.
-  const CompareStudy study(first.config);
+  const CompareStudy study = studyOf(first);
   requireSameWorlds(first, study.worldDigests(), "changed since the shard ran");
   std::vector<CompareRun> runs;
   std::time_t started = first.started;

@@ -21,12 +21,12 @@ constexpr std::int64_t kMaxRuns = 10'000;
 template <typename T>
 T field(const json& object, const std::string& key, const std::string& where) {
   if (!object.is_object() || !object.contains(key)) {
-    throw std::invalid_argument(where + ": missing field '" + key + "'");
+    throw std::invalid_argument(printable(where + ": missing field '" + key + "'"));
   }
   try {
     return object.at(key).get<T>();
   } catch (const json::exception&) {
-    throw std::invalid_argument(where + ": field '" + key + "' has the wrong type");
+    throw std::invalid_argument(printable(where + ": field '" + key + "' has the wrong type"));
   }
 }
 
@@ -42,7 +42,7 @@ void requireKnownKeys(const json& object, std::initializer_list<const char*> kno
   for (const auto& [key, value] : object.items()) {
     const bool listed = std::any_of(known.begin(), known.end(),
                                     [&key = key](const char* k) { return key == k; });
-    if (!listed) throw std::invalid_argument(where + ": unknown key '" + key + "'");
+    if (!listed) throw std::invalid_argument(printable(where + ": unknown key '" + key + "'"));
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include "planning/evaluation/compare.h"
 #include "planning/evaluation/golden_json.h"
+#include "planning/evaluation/strict_json.h"
 #include "planning/planner.h"
 
 namespace limbic {
@@ -100,8 +101,8 @@ void requireCasesInStudy(const std::vector<GoldenCase>& cases, const CompareStud
         [&key](const CompareCase& c) { return c.query == key.first && c.planner == key.second; });
     const std::string where = file + ": cases[" + std::to_string(i) + "]";
     if (!in_study) {
-      throw std::invalid_argument(where + ": no query '" + key.first + "' with planner '" +
-                                  key.second + "' in this study");
+      throw std::invalid_argument(printable(where + ": no query '" + key.first +
+                                            "' with planner '" + key.second + "' in this study"));
     }
     if (!seen.insert(key).second) throw std::invalid_argument(where + ": case given twice");
   }
@@ -114,7 +115,7 @@ CompareResults runStudy(const CompareConfig& config, const std::vector<GoldenCas
   try {
     study.emplace(config);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(file.string() + ": " + e.what());
+    throw std::invalid_argument(printable(file.string() + ": " + e.what()));
   }
   requireCasesInStudy(cases, *study, file.string());
   return study->run();

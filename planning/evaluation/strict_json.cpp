@@ -1,6 +1,8 @@
 #include "planning/evaluation/strict_json.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -101,7 +103,21 @@ std::string JsonPlace::text() const {
 }
 
 void JsonPlace::fail(const std::string& why) const {
-  throw std::invalid_argument(text() + ": " + why);
+  throw std::invalid_argument(printable(text() + ": " + why));
+}
+
+std::string printable(const std::string& text) {
+  std::string line;
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+      line += c;
+      continue;
+    }
+    std::array<char, 7> escaped{};
+    std::snprintf(escaped.data(), escaped.size(), "\\x%02x", static_cast<unsigned char>(c));
+    line += escaped.data();
+  }
+  return line;
 }
 
 const json& exactObject(const json& value, const JsonPlace& at,

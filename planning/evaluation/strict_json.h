@@ -34,6 +34,10 @@ class JsonPlace {
   nlohmann::json::json_pointer pointer_;
 };
 
+/// `text` with every control character (a newline in a key, say) written as \xNN: a message
+/// quoting the input stays one line.
+std::string printable(const std::string& text);
+
 /// `value`, an object with exactly the keys `keys` (each required, none other).
 const nlohmann::json& exactObject(const nlohmann::json& value, const JsonPlace& at,
                                   std::initializer_list<const char*> keys);

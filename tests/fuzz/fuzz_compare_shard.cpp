@@ -53,7 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       limbic::fuzz::finding("world digests do not match the config's worlds");
     }
     for (const limbic::CompareRun& run : shard.runs) checkRun(run, shard.config);
-  } catch (const std::invalid_argument&) {
+  } catch (const std::invalid_argument& e) {
+    if (std::string(e.what()).find('\n') != std::string::npos) {
+      limbic::fuzz::finding("an error message of more than one line");
+    }
     // rejected: the documented outcome for a file that is no well-formed shard
   }
   return 0;

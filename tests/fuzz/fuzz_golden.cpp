@@ -42,7 +42,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       limbic::fuzz::finding("a study without planners or without its one world accepted");
     }
     for (const limbic::GoldenCase& c : golden.cases) checkCase(c);
-  } catch (const std::invalid_argument&) {
+  } catch (const std::invalid_argument& e) {
+    if (std::string(e.what()).find('\n') != std::string::npos) {
+      limbic::fuzz::finding("an error message of more than one line");
+    }
     // rejected: the documented outcome for a file that is no well-formed golden file
   }
   return 0;
