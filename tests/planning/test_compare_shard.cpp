@@ -305,6 +305,8 @@ TEST_F(TamperedShard, ABadNumberIsRefusedNamingItsField) {
 TEST_F(TamperedShard, UnknownAndRepeatedKeysAreRefused) {
   expectRefused(edited([](nlohmann::json& s) { s["runs"][1]["bogus"] = 1; }), "/runs/1/bogus",
                 "unknown key");
+  expectRefused(edited([](nlohmann::json& s) { s["runs"][1]["bo\ngus"] = 1; }),
+                "/runs/1/bo\\x0agus", "unknown key");  // still one line
   expectRefused(edited([](nlohmann::json& s) { s.erase("world_digests"); }), "/world_digests",
                 "missing");
   std::string text = shard_.dump();
