@@ -53,6 +53,7 @@ void writeBadFiles(const fs::path& d) {
   write("wall.obj", kWall);
   write("not_json_shard/shard.json", "not json\n");
   write("empty_shard/shard.json", "{}\n");
+  write("repeated_key_shard/shard.json", "{\"kind\": \"limbic compare shard\", \"kind\": 1}\n");
   write("nan.obj", withFirstVertex("nan 0 0"));
   write("inf.obj", withFirstVertex("4.9 inf 0"));
   write("float_overflow.obj", withFirstVertex("1e39 0 0"));
@@ -400,6 +401,7 @@ const std::vector<BadInput>& badInputs() {
       {"merge_folder_without_shard", {"merge", "@D", "--out", "@O"}, "shard.json: cannot read"},
       {"merge_shard_not_json", {"merge", "@D/not_json_shard", "--out", "@O"}, "not_json_shard/shard.json: not valid JSON"},
       {"merge_shard_without_fields", {"merge", "@D/empty_shard", "--out", "@O"}, "empty_shard/shard.json: "},
+      {"merge_shard_repeated_key", {"merge", "@D/repeated_key_shard", "--out", "@O"}, "repeated_key_shard/shard.json: /kind: key given twice"},
       {"merge_out_empty", {"merge", "@D/empty_shard", "--out", ""}, "--out"},
       {"tune_params_unknown_key", {"tune", "--controller", "pid", "--scenario", "takeoff", "--params", "@D/params_typo.yaml", "--out", "@O"}, "mas_kg"},
   };
