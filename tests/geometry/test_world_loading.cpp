@@ -102,5 +102,18 @@ TEST(WorldLoading, UnknownQueryNameIsAWorldError) {
   EXPECT_THROW(world->query("nope"), WorldError);
 }
 
+TEST(WorldLoading, SourceFilesAreTheWorldFileThenEveryMeshItRead) {
+  const std::string file = testing::shippedWorld("window");
+  const auto world = World::load(file);
+  const std::vector<std::string> expected = {
+      file, (std::filesystem::path(file).parent_path() / "meshes/window_wall.obj").string()};
+  EXPECT_EQ(world->sourceFiles(), expected);
+  // moving.yaml places meshes/pillar.ply twice: each read is listed.
+  const std::vector<std::string> moving = World::load(testing::shippedWorld("moving"))->sourceFiles();
+  EXPECT_EQ(std::count_if(moving.begin(), moving.end(),
+                          [](const std::string& f) { return std::filesystem::path(f).filename() == "pillar.ply"; }),
+            2);
+}
+
 }  // namespace
 }  // namespace limbic
