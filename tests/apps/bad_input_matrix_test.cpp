@@ -53,6 +53,7 @@ void writeBadFiles(const fs::path& d) {
   write("wall.obj", kWall);
   write("not_json_shard/shard.json", "not json\n");
   write("empty_shard/shard.json", "{}\n");
+  write("repeated_key_shard/shard.json", "{\"kind\": \"limbic compare shard\", \"kind\": 1}\n");
   write("nan.obj", withFirstVertex("nan 0 0"));
   write("inf.obj", withFirstVertex("4.9 inf 0"));
   write("float_overflow.obj", withFirstVertex("1e39 0 0"));
@@ -294,7 +295,7 @@ const std::vector<BadInput>& badInputs() {
       {"regress_runs_zero", {"regress", "--golden", "@D/golden_runs0"}, "g.json: field 'runs' must be at least 1"},
       {"regress_seed_negative", {"regress", "--golden", "@D/golden_seed"}, "g.json: field 'seed' must be an integer >= 0"},
       {"regress_time_limit_zero", {"regress", "--golden", "@D/golden_time"}, "g.json: field 'time_limit_s' must be > 0"},
-      {"regress_duplicate_key", {"regress", "--golden", "@D/golden_dup"}, "g.json: key 'runs' given twice"},
+      {"regress_duplicate_key", {"regress", "--golden", "@D/golden_dup"}, "g.json: /runs: key given twice"},
       {"regress_not_json", {"regress", "--golden", "@D/golden_json"}, "g.json: not valid JSON"},
       {"regress_unknown_planner", {"regress", "--golden", "@D/golden_planner"}, "g.json: unknown planner 'nope'"},
       {"regress_param_out_of_range", {"regress", "--golden", "@D/golden_param"}, "g.json: planner rrtconnect: parameter 'range' = '-1' is out of range"},
@@ -412,11 +413,13 @@ const std::vector<BadInput>& badInputs() {
       {"flock_moving_world", {"flock", "@S/worlds/moving.yaml", "--out", "@O"}, "moving.yaml: moving_obstacles"},
       {"compare_runs_huge", {"compare", "@S/worlds/window.yaml", "--planners", "bel", "--runs", "1000000000", "--out", "@O"}, "--runs must be in [1, 100000]"},
       {"compare_shard_with_html", {"compare", "@S/worlds/window.yaml", "--planners", "bel", "--runs", "1", "--shard", "1/2", "--html", "@O/page.html", "--out", "@O"}, "--html: a shard holds only part"},
+      {"compare_shard_empty", {"compare", "@S/worlds/window.yaml", "--planners", "bel", "--runs", "1", "--shard", "", "--out", "@O"}, "--shard expects K/N"},
       {"merge_no_shards", {"merge", "--out", "@O"}, "shards is required"},
       {"merge_missing_shard_folder", {"merge", "@D/no_such_shard", "--out", "@O"}, "no_such_shard/shard.json: cannot read"},
       {"merge_folder_without_shard", {"merge", "@D", "--out", "@O"}, "shard.json: cannot read"},
-      {"merge_shard_not_json", {"merge", "@D/not_json_shard", "--out", "@O"}, "not_json_shard/shard.json: malformed shard file"},
+      {"merge_shard_not_json", {"merge", "@D/not_json_shard", "--out", "@O"}, "not_json_shard/shard.json: not valid JSON"},
       {"merge_shard_without_fields", {"merge", "@D/empty_shard", "--out", "@O"}, "empty_shard/shard.json: "},
+      {"merge_shard_repeated_key", {"merge", "@D/repeated_key_shard", "--out", "@O"}, "repeated_key_shard/shard.json: /kind: key given twice"},
       {"merge_out_empty", {"merge", "@D/empty_shard", "--out", ""}, "--out"},
       {"tune_params_unknown_key", {"tune", "--controller", "pid", "--scenario", "takeoff", "--params", "@D/params_typo.yaml", "--out", "@O"}, "mas_kg"},
   };
