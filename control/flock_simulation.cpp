@@ -77,7 +77,8 @@ class Disturbance {
 
 FlockSample sampleMetrics(double t_s, const std::vector<Eigen::Vector3d>& q, const std::vector<Eigen::Vector3d>& p,
                           const std::vector<Eigen::Vector3d>& u, const NeighborLists& lists,
-                          const FlockScenario& s, const VirtualLeader& leader) {
+                          const FlockScenario& s, const VirtualLeader& leader,
+                          const std::vector<double>& clearances_m) {
   const int n = static_cast<int>(q.size());
   FlockSample m;
   m.t_s = t_s;
@@ -113,11 +114,49 @@ FlockSample sampleMetrics(double t_s, const std::vector<Eigen::Vector3d>& q, con
   }
   m.deviation_energy_m2 = deviation / static_cast<double>(edges + 1);
   m.min_clearance_m = kInf;
-  if (s.obstacles) {
-    for (const Eigen::Vector3d& qi : q) m.min_clearance_m = std::min(m.min_clearance_m, s.obstacles->clearance(qi));
-  }
+  for (const double c : clearances_m) m.min_clearance_m = std::min(m.min_clearance_m, c);
   return m;
 }
+
+/// The run's least agent clearance over every agent's straight moves between steps, never
+/// above the truth. A sample period is bounded from the clearances at its ends less half the
+/// agent's path between them (the clearance is 1-Lipschitz in the agent's position); only a
+/// period whose bound falls below the least so far is measured move by move.
+class ClearanceTracker {
+ public:
+  ClearanceTracker(const ObstacleField* field, int agents) : field_(field), paths_(agents), start_m_(agents, kInf) {}
+
+  /// After a step: where the agents are now.
+  void moved(const std::vector<Eigen::Vector3d>& q) {
+    for (std::size_t i = 0; i < paths_.size(); ++i) paths_[i].push_back(q[i]);
+  }
+  /// At a sample: the agents' positions and clearances there.
+  void sampled(const std::vector<Eigen::Vector3d>& q, const std::vector<double>& clearances_m) {
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      if (!paths_[i].empty()) least_m_ = std::min(least_m_, periodBound(paths_[i], start_m_[i], clearances_m[i]));
+      least_m_ = std::min(least_m_, clearances_m[i]);
+      paths_[i].assign(1, q[i]);
+      start_m_[i] = clearances_m[i];
+    }
+  }
+  double least() const { return least_m_; }
+
+ private:
+  double periodBound(const std::vector<Eigen::Vector3d>& path, double start_m, double end_m) const {
+    double length_m = 0.0;
+    for (std::size_t k = 1; k < path.size(); ++k) length_m += (path[k] - path[k - 1]).norm();
+    const double bound_m = std::min({start_m, end_m, 0.5 * (start_m + end_m - length_m)});
+    if (bound_m >= least_m_) return bound_m;
+    double exact_m = kInf;
+    for (std::size_t k = 1; k < path.size(); ++k) exact_m = std::min(exact_m, field_->segmentClearance(path[k - 1], path[k]));
+    return std::max(bound_m, exact_m);
+  }
+
+  const ObstacleField* field_;
+  std::vector<std::vector<Eigen::Vector3d>> paths_;  ///< each agent's positions since the last sample
+  std::vector<double> start_m_;                      ///< each agent's clearance at the last sample
+  double least_m_ = kInf;
+};
 
 void accumulate(ControlSignalStats& stats, double& sum, double& sum_squares, const std::vector<Eigen::Vector3d>& u,
                 int dimension) {
@@ -328,6 +367,8 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
   double connected_since_s = -1.0;
   result.min_distance_m = kInf;
   result.min_clearance_m = kInf;
+  ClearanceTracker clearance_tracker(s.obstacles.get(), n);
+  std::vector<double> clearances_m;
 
   for (long long step = 0;; ++step) {
     const double t = static_cast<double>(step) * s.dt_s;
@@ -364,13 +405,16 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
         true_grid.build(q, s.params.r_m, dim, true_lists, &step_buffers.workers);
         lists = &true_lists;
       }
-      FlockSample m = sampleMetrics(t, q, p, u, *lists, s, leader);
-      result.min_distance_m = std::min(result.min_distance_m, m.min_distance_m);
-      result.min_clearance_m = std::min(result.min_clearance_m, m.min_clearance_m);
-      result.collided_pair_samples += static_cast<std::uint64_t>(m.close_pairs);
+      clearances_m.clear();
       if (s.obstacles) {
-        for (const Eigen::Vector3d& qi : q) result.obstacle_collision_samples += s.obstacles->clearance(qi) < 0.0 ? 1 : 0;
+        for (const Eigen::Vector3d& qi : q) clearances_m.push_back(s.obstacles->clearance(qi));
+        clearance_tracker.sampled(q, clearances_m);
+        result.min_clearance_m = clearance_tracker.least();
       }
+      FlockSample m = sampleMetrics(t, q, p, u, *lists, s, leader, clearances_m);
+      result.min_distance_m = std::min(result.min_distance_m, m.min_distance_m);
+      result.collided_pair_samples += static_cast<std::uint64_t>(m.close_pairs);
+      for (const double c : clearances_m) result.obstacle_collision_samples += c < 0.0 ? 1 : 0;
       if (m.components > 1) {
         connected_since_s = -1.0;
       } else if (connected_since_s < 0.0) {
@@ -401,6 +445,7 @@ FlockRunResult simulateFlock(const FlockScenario& s, FlockController& controller
         q[i] += s.dt_s * p[i];
       }
     }
+    if (s.obstacles) clearance_tracker.moved(q);
     if (diverged(q, p, s.leader.at(t + s.dt_s), s.divergence_distance_m)) {
       result.diverged = true;
       result.diverged_at_s = t + s.dt_s;

@@ -95,7 +95,10 @@ struct FlockRunResult {
   double connected_from_s = -1.0; ///< first sample from which the flock stays connected; < 0: never
   double min_distance_m = 0.0;    ///< over the run (+inf: no pair ever within r)
   std::uint64_t collided_pair_samples = 0;
-  double min_clearance_m = 0.0;   ///< over the run (+inf: no obstacles)
+  /// Least agent clearance over the run, along every agent's straight moves between steps (not
+  /// only at the samples); never above the truth (ObstacleField::segmentClearance where it
+  /// matters, a Lipschitz bound elsewhere). +inf: no obstacles.
+  double min_clearance_m = 0.0;
   std::uint64_t obstacle_collision_samples = 0;  ///< agent-samples inside a true obstacle
   std::uint64_t learning_rate_violations = 0;    ///< Theorem 3 report
   double simulated_s = 0.0;

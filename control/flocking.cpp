@@ -80,6 +80,17 @@ double SphereObstacles::clearance(const Eigen::Vector3d& q) const {
   return nearest;
 }
 
+double SphereObstacles::segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Sphere& s : spheres_) {
+    const double t = length2 > 0.0 ? std::clamp((s.centre - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    nearest = std::min(nearest, (a + t * ab - s.centre).norm() - s.radius_m);
+  }
+  return nearest;
+}
+
 void FlockTerms::resize(int n) {
   alpha.assign(n, Eigen::Vector3d::Zero());
   beta.assign(n, Eigen::Vector3d::Zero());

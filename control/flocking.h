@@ -94,6 +94,9 @@ class ObstacleField {
   /// Signed distance from q to the nearest true obstacle surface (negative inside); +inf when
   /// there are no obstacles.
   virtual double clearance(const Eigen::Vector3d& q) const = 0;
+  /// Least clearance along the straight move a -> b, never above the truth; +inf when there
+  /// are no obstacles.
+  virtual double segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const = 0;
 };
 
 /// Circles (2-D, z = 0) or spheres: the OBS matrices of sections 3.4.2 and 3.4.4.
@@ -107,6 +110,8 @@ class SphereObstacles final : public ObstacleField {
   void betaAgents(const Eigen::Vector3d& q, const Eigen::Vector3d& p, double range_m,
                   std::vector<BetaAgent>& out) const override;
   double clearance(const Eigen::Vector3d& q) const override;
+  /// Exact: the segment's distance to each centre less the radius.
+  double segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
   const std::vector<Sphere>& spheres() const { return spheres_; }
 
  private:

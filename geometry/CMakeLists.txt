@@ -3,6 +3,7 @@ add_library(limbic_geometry
   mesh_loader.cpp
   motion.cpp
   solid_geometry.cpp
+  segment_distance.cpp
   world.cpp
   collision_checker.cpp
 )

@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geometry/segment_distance.h"
 #include "geometry/world_impl.h"
 
 namespace limbic {
@@ -56,15 +57,6 @@ struct CollisionChecker::BodyModel {
            solid.surfaceTouches(*shape, fcl::Transform3d(Eigen::Translation3d(p)), pose, body_box);
   }
 
-  /// Pose of an FCL capsule (axis along its local z) whose segment runs from a to b.
-  static fcl::Transform3d capsulePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    fcl::Transform3d tf = fcl::Transform3d::Identity();
-    tf.linear() =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
-    tf.translation() = 0.5 * (a + b);
-    return tf;
-  }
-
   /// True when the sphere body swept from a to b (a capsule) touches or overlaps the obstacle:
   /// an exact continuous check. Sphere bodies only.
   bool sweptCollides(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
@@ -81,18 +73,20 @@ struct CollisionChecker::BodyModel {
     return solid.surfaceTouches(capsule, capsulePose(a, b), pose, swept_box);
   }
 
-  /// Distance between the sphere body swept from a to b (a capsule of the body's own radius,
-  /// no margin) and the obstacle; nullopt when they touch or the capsule lies inside the solid.
-  /// Sphere bodies only.
+  /// Distance between the sphere body swept from a to b and the obstacle where it is below
+  /// bound_m (bound_m otherwise); nullopt when they touch or the segment starts inside the
+  /// solid. Exact on meshes, a lower bound within 1e-9 m on primitives. Sphere bodies only.
   std::optional<double> sweptDistance(const SolidGeometry& solid, const Eigen::Isometry3d& pose,
-                                      const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-    // A capsule inside a solid is apart from every triangle; its end is then inside too.
-    if (solid.contains(pose.inverse() * a)) return std::nullopt;
-    const double length_m = (b - a).norm();
-    const fcl::Capsuled capsule(bounding_radius_m, length_m);  // along its local z
-    // Every point of the capsule is within half its length plus its radius of the midpoint.
-    return solid.surfaceDistance(capsule, capsulePose(a, b), pose, pose.inverse() * (0.5 * (a + b)),
-                                 0.5 * length_m + bounding_radius_m);
+                                      const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                      double bound_m) const {
+    // A segment inside a solid is apart from every triangle; its start is then inside too.
+    const Eigen::Vector3d a_local = pose.inverse() * a;
+    if (solid.contains(a_local)) return std::nullopt;
+    const double d = solid.segmentSurfaceDistance(a_local, pose.inverse() * b,
+                                                  bound_m + bounding_radius_m) -
+                     bounding_radius_m;
+    if (d <= 0.0) return std::nullopt;
+    return d;
   }
 
   /// Signed distance body <-> obstacle; exact for a sphere, and for a box when apart. A
@@ -128,6 +122,14 @@ struct CollisionChecker::BodyModel {
 };
 
 namespace {
+
+/// A sampled segment's (a box body's) clearance is refined where needed to within this
+/// fraction of segmentResolution(), halving the sample spacing at most kSampledRefinements times.
+constexpr double kSampledTolerance = 1.0 / 16.0;
+constexpr int kSampledRefinements = 4;
+/// Likewise a trajectory's clearance to moving obstacles along one of its segments.
+constexpr double kMovingTolerance_m = 1e-3;
+constexpr int kMovingRefinements = 6;
 
 /// Calls visit(solid, pose) for every obstacle the scope sees at time_s that may reach into
 /// `region` (world frame), in a fixed order: merged static meshes, the static primitives whose
@@ -248,7 +250,7 @@ std::optional<double> CollisionChecker::sweptDistance(const Eigen::Vector3d& a,
     // No point of the capsule is nearer to the obstacle's box than this.
     const double box_gap_m = solid.localBox().exteriorDistance(pose.inverse() * mid) - reach_m;
     if (box_gap_m > best_m) return;
-    const std::optional<double> d = model_->sweptDistance(solid, pose, a, b);
+    const std::optional<double> d = model_->sweptDistance(solid, pose, a, b, best_m);
     if (!d) {
       touching = true;
     } else {
@@ -280,27 +282,89 @@ double CollisionChecker::segmentClearance(const Eigen::Vector3d& a, const Eigen:
                      nearest(b, scope, scope.time_s).distance_m});
   };
   if (sweepIsExact(a, b, scope.time_s, scope.time_s)) {
-    // FCL's GJK distance converges from above and may overstate by a small fraction of this;
-    // nearer than it, segmentFree's own sweep (with its margin) decides, so that the two never
-    // disagree on whether the segment is free.
+    // Nearer than this, segmentFree's own sweep (with its margin) decides, so that the two
+    // never disagree on whether the segment is free.
     constexpr double kSettleBand_m = 1e-3;
     const std::optional<double> d = sweptDistance(a, b, scope);
     if (d && *d > kSettleBand_m) return *d;
     if (sweptCollides(a, b, scope)) return not_free();
-    return std::max(d.value_or(0.0), BodyModel::kSweepMargin_m);
+    // segmentFree's sweep, kSweepMargin_m fatter than the body, is free, so the exact distance
+    // is positive; the smallest positive number stands in only where the two disagree within
+    // FCL's contact tolerance.
+    return std::max(d.value_or(0.0), std::numeric_limits<double>::min());
   }
-  // Box bodies, zero-length segments and ends outside the bounds: segmentFree samples them.
-  const bool free = !sampledViolation(a, b, scope.time_s, scope.time_s, scope, 0);
-  if (!free) return not_free();
+  // Box bodies and zero-length segments (ends outside the bounds are not free): segmentFree
+  // samples them.
+  if (sampledViolation(a, b, scope.time_s, scope.time_s, scope, 0)) return not_free();
   const double length_m = (b - a).norm();
-  const int steps = static_cast<int>(std::ceil(length_m / segmentResolution()));
-  double lowest_m = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= steps; ++k) {
-    const Eigen::Vector3d p = steps == 0 ? a : Eigen::Vector3d(a + (b - a) * (double(k) / steps));
-    lowest_m = std::min(lowest_m, nearest(p, scope, scope.time_s).distance_m);
+  const double lowest_m = lipschitzMinimum(
+      [&](double s) { return nearest(a + s * (b - a), scope, scope.time_s).distance_m; },
+      length_m, static_cast<int>(std::ceil(length_m / segmentResolution())),
+      kSampledTolerance * segmentResolution(), kSampledRefinements).lower_bound;
+  // A graze between segmentFree's samples that the bound cannot rule out: segmentFree's
+  // samples passed it and decide the sign.
+  return std::max(lowest_m, std::numeric_limits<double>::min());
+}
+
+double CollisionChecker::movingClearance(const Eigen::Vector3d& p, const QueryScope& scope,
+                                         double time_s) const {
+  double best_m = scope.max_range_m;
+  for (const MovingSolid& m : world_->impl().moving) {
+    best_m = std::min(best_m, model_->clearance(m.geometry, m.poseAt(time_s), p).distance_m);
   }
-  // A graze between segmentFree's samples that these samples see: segmentFree passed it.
-  return lowest_m > 0.0 ? lowest_m : std::numeric_limits<double>::min();
+  return best_m;
+}
+
+double CollisionChecker::pathClearance(const std::vector<Eigen::Vector3d>& path,
+                                       const QueryScope& scope) const {
+  distance_queries_.fetch_add(path.size(), std::memory_order_relaxed);
+  std::vector<double> at_m(path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) at_m[i] = nearest(path[i], scope, scope.time_s).distance_m;
+  double lowest_m = std::numeric_limits<double>::infinity();
+  for (const double c : at_m) lowest_m = std::min(lowest_m, c);
+  // The clearance is 1-Lipschitz in the body's position, so a segment's minimum is at least
+  // half its ends' clearances' sum less its length: segments whose bound cannot beat the least
+  // so far need no sweep. Nearest bounds first, so that few do.
+  std::vector<std::pair<double, std::size_t>> bounds;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double ends_m = at_m[i] + at_m[i + 1];
+    bounds.emplace_back(std::min({at_m[i], at_m[i + 1], 0.5 * (ends_m - (path[i + 1] - path[i]).norm())}), i);
+  }
+  std::sort(bounds.begin(), bounds.end());
+  for (const auto& [bound_m, i] : bounds) {
+    if (bound_m >= lowest_m) break;
+    lowest_m = std::min(lowest_m, segmentClearance(path[i], path[i + 1], scope));
+  }
+  return lowest_m;
+}
+
+double CollisionChecker::trajectoryClearance(const std::vector<Eigen::Vector3d>& points,
+                                             const std::vector<double>& times_s,
+                                             const QueryScope& scope) const {
+  if (points.size() != times_s.size()) {
+    throw std::invalid_argument("trajectoryClearance: " + std::to_string(points.size()) +
+                                " points but " + std::to_string(times_s.size()) + " times");
+  }
+  QueryScope static_scope = scope;
+  static_scope.include_moving = false;
+  double lowest_m = pathClearance(points, static_scope);
+  if (!scope.include_moving || world_->impl().moving.empty()) return lowest_m;
+  double fastest_mps = 0.0;
+  for (const MovingSolid& m : world_->impl().moving) fastest_mps = std::max(fastest_mps, m.motion.speedMps());
+  if (points.size() == 1) return std::min(lowest_m, movingClearance(points[0], scope, times_s[0]));
+  double least_sample_m = lowest_m;  // the static part is exact: a value, not only a bound
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector3d &a = points[i], &b = points[i + 1];
+    // The gap to a moving obstacle closes no faster than the body moves plus the obstacle.
+    const double span_s = times_s[i + 1] - times_s[i];
+    const double closing_m = (b - a).norm() + fastest_mps * span_s;
+    const LipschitzMinimum segment = lipschitzMinimum(
+        [&](double s) { return movingClearance(a + s * (b - a), scope, times_s[i] + s * span_s); },
+        closing_m, 1, kMovingTolerance_m, kMovingRefinements, least_sample_m);
+    lowest_m = std::min(lowest_m, segment.lower_bound);
+    least_sample_m = std::min(least_sample_m, segment.least_sample);
+  }
+  return lowest_m;
 }
 
 bool CollisionChecker::sweepIsExact(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

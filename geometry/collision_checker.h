@@ -80,18 +80,37 @@ class CollisionChecker {
                    const QueryScope& scope = {}) const;
   /// Minimum clearance of the body along the straight segment a -> b, moving obstacles held at
   /// scope.time_s: the signed distance of the swept body to the nearest obstacle, at most
-  /// scope.max_range_m (as clearance()). Invariant: > 0 exactly when segmentFree(a, b, scope).
-  /// A sphere body with both ends inside the bounds is swept as a capsule whose distance FCL
-  /// measures by GJK, which converges from above (it may overstate by up to about 1e-4 m);
-  /// within 1e-3 m of contact the sign is settled by segmentFree's own sweep, which is 1e-5 m
-  /// fatter, so a segment nearer than that margin is not free. A segment that is not free
-  /// reports min(0, clearance(a), clearance(b)): never positive, an upper bound on its deepest
-  /// penetration. A box body's segment is sampled no coarser than segmentResolution() (the
-  /// minimum over the samples; between them the clearance may be up to half the spacing lower),
-  /// and where that disagrees with segmentFree's samples on a graze, segmentFree decides the
-  /// sign. Counts one distance query.
+  /// scope.max_range_m (as clearance()); never above the truth. Invariant: > 0 exactly when
+  /// segmentFree(a, b, scope). A sphere body with both ends inside the bounds: exact on mesh
+  /// triangles (segment-triangle distances on the triangles FCL proposes), within 1e-9 m below
+  /// on primitives. Within 1e-3 m of contact the sign is settled by segmentFree's own sweep,
+  /// which is 1e-5 m fatter, so a free segment is at least that far from everything (up to
+  /// FCL's contact tolerance; where the two disagree a free segment reports the smallest
+  /// positive double). A segment that is not free reports min(0, clearance(a), clearance(b)):
+  /// never positive, an upper bound on its deepest penetration. A box body's segment (and a
+  /// zero-length one) is sampled no coarser than segmentResolution() and bounded below from the
+  /// samples (the clearance is 1-Lipschitz in the body's position), refined where the bound
+  /// lies more than a sixteenth of the resolution below them; where that bound cannot rule out
+  /// a graze that segmentFree's samples passed, segmentFree decides the sign. Counts one
+  /// distance query.
   double segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                           const QueryScope& scope = {}) const;
+  /// Minimum clearance of the body along the path (moving obstacles held at scope.time_s): the
+  /// least segmentClearance of its segments, or clearance() of a single point; +infinity when
+  /// empty or nothing is in range. Segments that cannot hold the minimum (bounded from their
+  /// ends' clearances) are not swept.
+  double pathClearance(const std::vector<Eigen::Vector3d>& path, const QueryScope& scope = {}) const;
+  /// Minimum clearance of the body along the trajectory validateTrajectory checks: straight
+  /// segments between the points, time running linearly along each. The static obstacles'
+  /// part is pathClearance; the moving obstacles' is a certified lower
+  /// bound from their clearances at points along the segment, less half the most the gap can
+  /// close between two of them (the body's displacement plus the fastest obstacle's travel),
+  /// refined to within 1e-3 m of the least so far. Never above the truth; it may be <= 0 where
+  /// a moving obstacle passes closer than that bound can resolve though validateTrajectory's
+  /// samples miss it. Throws std::invalid_argument if the sizes differ; +infinity when empty.
+  double trajectoryClearance(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<double>& times_s,
+                             const QueryScope& scope = {}) const;
   /// Sampling resolution: half the radius of a sphere body, the smallest half extent of a box
   /// body. Box bodies, and trajectories whose obstacles move along a segment, are checked at
   /// samples no farther apart than this.
@@ -127,9 +146,12 @@ class CollisionChecker {
   bool sweptCollides(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                      const QueryScope& scope) const;
   /// Distance of the sphere body swept from a to b (a capsule) to the obstacles at scope.time_s,
-  /// at most scope.max_range_m; nullopt when it touches one or lies inside one. Sphere bodies only.
+  /// at most scope.max_range_m; nullopt when it touches one or lies inside one. Exact on
+  /// meshes, within 1e-9 m below on primitives. Sphere bodies only.
   std::optional<double> sweptDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                       const QueryScope& scope) const;
+  /// Clearance of the body at p to the moving obstacles alone, placed at time_s.
+  double movingClearance(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
   /// First place a -> b leaves free space; time runs linearly from time_a_s to time_b_s along
   /// it. Exact for a sphere body among frozen obstacles, sampled otherwise.
   std::optional<PathViolation> firstViolation(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -64,6 +64,11 @@ Eigen::Vector3d Motion::position(double t_s) const {
   return alongLoop(phase * perimeter_m_);
 }
 
+double Motion::speedMps() const {
+  const double loop_m = kind_ == MotionKind::kCircle ? 2.0 * M_PI * points_[1].x() : perimeter_m_;
+  return loop_m / period_s_;
+}
+
 Eigen::Vector3d Motion::alongLoop(double s_m) const {
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const Eigen::Vector3d& a = points_[i];

@@ -26,6 +26,8 @@ class Motion {
 
   MotionKind kind() const { return kind_; }
   double periodS() const { return period_s_; }
+  /// Speed of the obstacle's origin, the same all along every motion.
+  double speedMps() const;
   Eigen::Vector3d position(double t_s) const;
 
  private:

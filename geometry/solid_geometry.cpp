@@ -2,6 +2,7 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -11,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "geometry/segment_distance.h"
 
 namespace limbic {
 namespace {
@@ -260,6 +263,83 @@ SurfacePoint SolidGeometry::nearestSurfacePoint(const Eigen::Vector3d& p,
   }
   surface.signed_distance_m = contains(p) ? -best_m : best_m;
   return surface;
+}
+
+fcl::Transform3d capsulePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  if (b != a) {
+    tf.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), b - a).toRotationMatrix();
+  }
+  tf.translation() = 0.5 * (a + b);
+  return tf;
+}
+
+double SolidGeometry::segmentSurfaceDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                             double bound_m) const {
+  if (primitive_) return std::min(bound_m, segmentPrimitiveDistance(a, b));
+  // No point of the segment is nearer to a part's box than this.
+  const Eigen::Vector3d mid = 0.5 * (a + b);
+  const double half_length_m = 0.5 * (b - a).norm();
+  const auto box_gap = [&](const Eigen::AlignedBox3d& box) {
+    return box.exteriorDistance(mid) - half_length_m;
+  };
+  double best_m = bound_m;
+  part_index_.minimum(box_gap, [&](int i) {
+    if (box_gap(parts_[i].box) < best_m) best_m = segmentPartDistance(parts_[i], a, b, best_m);
+    return best_m;
+  });
+  return best_m;
+}
+
+double SolidGeometry::segmentPartDistance(const Part& part, const Eigen::Vector3d& a,
+                                          const Eigen::Vector3d& b, double bound_m) const {
+  const TriangleMesh& mesh = part.mesh;
+  const auto exact = [&](int i) {
+    const Eigen::Vector3i& t = mesh.triangles[i];
+    return segmentTriangleDistance(a, b, mesh.vertices[t[0]], mesh.vertices[t[1]],
+                                   mesh.vertices[t[2]]);
+  };
+  const double length_m = (b - a).norm();
+  const fcl::Transform3d segment_pose = capsulePose(a, b);
+  // The mesh is passed first so that b1 is the triangle index.
+  fcl::DistanceRequestd nearest_request;
+  fcl::DistanceResultd nearest;
+  const fcl::Capsuled thin(kThinRadius_m, length_m);
+  fcl::distance(part.fcl.get(), fcl::Transform3d::Identity(), &thin, segment_pose,
+                nearest_request, nearest);
+  const int count = static_cast<int>(mesh.triangles.size());
+  const int guess = nearest.b1 >= 0 && nearest.b1 < count ? nearest.b1 : 0;
+  double best_m = std::min(bound_m, exact(guess));
+  // Every triangle nearer than best_m meets the capsule of that radius around the segment.
+  const fcl::Capsuled reach(std::max(best_m, 0.0) + kCandidateMargin_m, length_m);
+  fcl::CollisionRequestd collect_request(mesh.triangles.size());
+  fcl::CollisionResultd collected;
+  fcl::collide(part.fcl.get(), fcl::Transform3d::Identity(), &reach, segment_pose,
+               collect_request, collected);
+  for (std::size_t k = 0; k < collected.numContacts(); ++k) {
+    const int triangle = collected.getContact(k).b1;
+    if (triangle >= 0 && triangle < count) best_m = std::min(best_m, exact(triangle));
+  }
+  return best_m;
+}
+
+double SolidGeometry::segmentPrimitiveDistance(const Eigen::Vector3d& a,
+                                               const Eigen::Vector3d& b) const {
+  const Eigen::Vector3d ab = b - a;
+  return convexMinimumLowerBound(
+      [&](double s) {
+        const Eigen::Vector3d p = a + s * ab;
+        Eigen::Vector3d nearest;
+        const double d = primitive_->signedDistance(p, nearest);
+        // The gradient of a convex solid's signed distance points out of it, from the nearest
+        // surface point inside, away from it outside.
+        const Eigen::Vector3d outward = d >= 0.0 ? Eigen::Vector3d(p - nearest)
+                                                 : Eigen::Vector3d(nearest - p);
+        const double norm = outward.norm();
+        return ConvexSample{d, norm > 0.0 ? outward.dot(ab) / norm : 0.0};
+      },
+      kConvexTolerance_m);
 }
 
 }  // namespace limbic

@@ -37,6 +37,9 @@ struct SurfacePoint {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
+/// Pose of an FCL capsule (axis along its local z) whose segment runs from a to b.
+fcl::Transform3d capsulePose(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
 /// Geometry of one obstacle (or of all static meshes merged) in its own frame.
 /// A mesh is held as one FCL BVH (fcl::BVHModel<fcl::OBBRSSd>) per edge-connected part, each
 /// with its box in a BoxIndex, so that a query near one tree of a forest runs FCL on that tree
@@ -73,6 +76,14 @@ class SolidGeometry {
   /// FCL finds the nearest triangle of a mesh.
   SurfacePoint nearestSurfacePoint(const Eigen::Vector3d& p,
                                    const fcl::CollisionGeometryd& probe) const;
+  /// Least distance from the segment a -> b (own frame) to the surface where it is below
+  /// bound_m, bound_m otherwise. On a mesh exact: FCL's nearest triangle to the segment (by
+  /// GJK) bounds the search, every triangle within that bound is collected by FCL with a
+  /// capsule fattened by kCandidateMargin_m, and the distance is computed on them
+  /// (segmentTriangleDistance). On a primitive the least signed distance (negative where the
+  /// segment enters it), a lower bound within kConvexTolerance_m.
+  double segmentSurfaceDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                double bound_m) const;
 
  private:
   struct Part {
@@ -86,7 +97,19 @@ class SolidGeometry {
   /// through FCL's BVH distance, and the two break even near 3000 triangles.
   static constexpr std::size_t kScanMaxTriangles = 2048;
 
+  /// FCL's capsule-triangle contact test is GJK-based and may miss contacts of up to ~1e-7 m:
+  /// candidates are collected this much farther out, so that none nearer than the bound is lost.
+  static constexpr double kCandidateMargin_m = 1e-5;
+  /// Radius of the capsule with which FCL finds the triangle nearest a segment.
+  static constexpr double kThinRadius_m = 1e-6;
+  static constexpr double kConvexTolerance_m = 1e-9;
+
   SolidGeometry() = default;
+  /// segmentSurfaceDistance on one mesh part.
+  double segmentPartDistance(const Part& part, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             double bound_m) const;
+  /// segmentSurfaceDistance on the primitive: its signed distance is convex along the segment.
+  double segmentPrimitiveDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   /// Point on part `part` nearest to p, or nullopt if FCL finds p on its surface.
   std::optional<Eigen::Vector3d> nearestOnPart(const Part& part, const Eigen::Vector3d& p,
                                                const fcl::CollisionGeometryd& probe) const;

@@ -522,16 +522,11 @@ CoDesignResult flyCoDesign(std::shared_ptr<const World> world, double robot_radi
   result.first_collision = body_checker.validateTrajectory(positions, times);
   result.collided = result.first_collision.has_value();
   if (result.collided) result.first_collision_s = violationTime(*result.first_collision, positions, times);
-  result.min_clearance_m = std::numeric_limits<double>::infinity();
+  result.min_clearance_m = result.collided ? 0.0 : body_checker.trajectoryClearance(positions, times);
   double squared_error_sum = 0.0;
   for (const CoDesignSample& s : result.log) {
-    QueryScope at_flight_time;
-    at_flight_time.time_s = s.time_s;
-    result.min_clearance_m = std::min(result.min_clearance_m,
-                                      body_checker.clearance(s.position_m, at_flight_time).distance_m);
     squared_error_sum += std::pow(distanceToPolyline(s.position_m, result.planned), 2);
   }
-  if (result.collided) result.min_clearance_m = 0.0;
   result.rmse_to_path_m = result.log.empty()
                               ? std::numeric_limits<double>::quiet_NaN()
                               : std::sqrt(squared_error_sum / static_cast<double>(result.log.size()));

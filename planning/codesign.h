@@ -105,9 +105,10 @@ struct CoDesignResult {
   double time_to_goal_s = 0.0;   ///< NaN when the goal was not reached
   double rmse_to_path_m = 0.0;   ///< vehicle to the planned waypoint polyline; NaN with no log
   double control_effort = 0.0;   ///< ∫ Σ U_i² dt
-  /// Least distance of the flown body (at the logged positions) to the obstacles, moving ones
-  /// at flight time; 0 when the flight collided or left the bounds, which the sampled positions
-  /// may miss. Infinite in a world without obstacles.
+  /// Least distance of the flown body to the obstacles, moving ones at flight time, over the
+  /// straight segments between the logged positions (CollisionChecker::trajectoryClearance:
+  /// exact to static obstacles, a certified lower bound to moving ones); 0 when the flight
+  /// collided or left the bounds. Infinite in a world without obstacles.
   double min_clearance_m = 0.0;
   /// False when the flight ended because the planner proved the goal unreachable.
   bool goal_reachable = true;

@@ -1,5 +1,7 @@
 #include "planning/flock_obstacles.h"
 
+#include <algorithm>
+
 namespace limbic {
 
 void WorldObstacleField::betaAgents(const Eigen::Vector3d& q, const Eigen::Vector3d& p, double range_m,
@@ -15,5 +17,12 @@ void WorldObstacleField::betaAgents(const Eigen::Vector3d& q, const Eigen::Vecto
 }
 
 double WorldObstacleField::clearance(const Eigen::Vector3d& q) const { return checker_->clearance(q).distance_m; }
+
+double WorldObstacleField::segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  const Bounds& bounds = checker_->world().bounds();
+  if (bounds.contains(a) && bounds.contains(b)) return checker_->segmentClearance(a, b);
+  const double at_a = clearance(a), at_b = clearance(b);
+  return std::min({at_a, at_b, 0.5 * (at_a + at_b - (b - a).norm())});
+}
 
 }  // namespace limbic

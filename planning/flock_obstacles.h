@@ -20,6 +20,10 @@ class WorldObstacleField final : public ObstacleField {
                   std::vector<BetaAgent>& out) const override;
   /// The checker's signed clearance of the agent body (true geometry, unbounded range).
   double clearance(const Eigen::Vector3d& q) const override;
+  /// The checker's segmentClearance (the swept body) when both ends are inside the world's
+  /// bounds, which the checker counts as obstacles; otherwise bounded from the ends'
+  /// clearances less half the move (the clearance is 1-Lipschitz in the position).
+  double segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const override;
 
  private:
   std::shared_ptr<const CollisionChecker> checker_;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace limbic {
 
@@ -27,20 +26,7 @@ double pathSmoothness(const Path& path) {
 }
 
 double pathMinClearance(const CollisionChecker& checker, const Path& path) {
-  double min_clearance_m = std::numeric_limits<double>::infinity();
-  const auto sample = [&](const Eigen::Vector3d& p) {
-    const ClearanceResult result = checker.clearance(p);
-    if (result.found) min_clearance_m = std::min(min_clearance_m, result.distance_m);
-  };
-  if (!path.empty()) sample(path.front());
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector3d& a = path[i - 1];
-    const Eigen::Vector3d& b = path[i];
-    const int steps = std::max(
-        1, static_cast<int>(std::ceil((b - a).norm() / checker.segmentResolution())));
-    for (int k = 1; k <= steps; ++k) sample(a + (b - a) * (static_cast<double>(k) / steps));
-  }
-  return min_clearance_m;
+  return checker.pathClearance(path);
 }
 
 PathMetrics measurePath(const CollisionChecker& checker, const Path& path) {

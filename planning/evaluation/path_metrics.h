@@ -11,8 +11,9 @@ namespace limbic {
 double pathLength(const Path& path);
 /// Sum of turning angles between consecutive segments, radians.
 double pathSmoothness(const Path& path);
-/// Minimum clearance of the robot body over the path, sampled at the checker's resolution;
-/// +infinity when no obstacle is in range (an empty world) or the path is empty.
+/// Minimum clearance of the robot body over the continuous path: the least segmentClearance
+/// of its segments (exact for a sphere body, never above the truth; not positive when the path
+/// is not free); +infinity when no obstacle is in range (an empty world) or the path is empty.
 double pathMinClearance(const CollisionChecker& checker, const Path& path);
 
 /// The metrics every planner report carries (summary.json, compare, regress).

@@ -2,6 +2,7 @@
 // disturbance settings are honoured, and runs are reproducible bit for bit.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -53,6 +54,41 @@ TEST(FlockSimulation, NoAgentEntersAnObstacle) {
   ASSERT_FALSE(run.diverged);
   EXPECT_EQ(run.obstacle_collision_samples, 0u);
   EXPECT_GT(run.min_clearance_m, 0.0);
+  EXPECT_LT(run.min_clearance_m, s.params.r_obstacle_m);  // the flock did meet the obstacles
+}
+
+TEST(FlockSimulation, MinimumClearanceIsTheLeastOverEveryMoveNotOnlyAtSamples) {
+  // Every agent's position after every step, recorded by a plant that integrates as the
+  // default one does: the run's clearance is the least over the straight moves between them
+  // (exact for spheres), which samples every 0.1 s may overstate.
+  FlockScenario s = twentyAgents();
+  s.duration_s = 20.0;
+  s.leader.velocity = Eigen::Vector3d(2, 0, 0);
+  const auto spheres = std::make_shared<SphereObstacles>(std::vector<SphereObstacles::Sphere>{
+      {Eigen::Vector3d(30, 0, 0), 5.0}, {Eigen::Vector3d(45, 8, 0), 3.0}});
+  s.obstacles = spheres;
+  std::vector<std::vector<Eigen::Vector3d>> steps{initialFlock(s).q};
+  const AgentPlant recording = [&](double, double dt_s, std::vector<Eigen::Vector3d>& q, std::vector<Eigen::Vector3d>& p,
+                                   const std::vector<Eigen::Vector3d>& accel) {
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      p[i] += dt_s * accel[i];
+      q[i] += dt_s * p[i];
+    }
+    steps.push_back(q);
+  };
+  OlfatiSaberFlocking olfati("olfati", 1.0);
+  const FlockRunResult run = simulateFlock(s, olfati, recording);
+  ASSERT_FALSE(run.diverged);
+  double over_moves_m = std::numeric_limits<double>::infinity();
+  double at_samples_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    for (std::size_t i = 0; i < steps[k].size(); ++i) {
+      if (k % 10 == 0) at_samples_m = std::min(at_samples_m, spheres->clearance(steps[k][i]));
+      if (k > 0) over_moves_m = std::min(over_moves_m, spheres->segmentClearance(steps[k - 1][i], steps[k][i]));
+    }
+  }
+  EXPECT_NEAR(run.min_clearance_m, over_moves_m, 1e-9);
+  EXPECT_LE(run.min_clearance_m, at_samples_m);
   EXPECT_LT(run.min_clearance_m, s.params.r_obstacle_m);  // the flock did meet the obstacles
 }
 

@@ -1,6 +1,7 @@
 # Tests of limbic::geometry; one file per concept.
 limbic_add_test(test_collision_checker SOURCES test_collision_checker.cpp LIBS limbic::geometry)
 limbic_add_test(test_segment_clearance SOURCES test_segment_clearance.cpp LIBS limbic::geometry)
+limbic_add_test(test_segment_distance SOURCES test_segment_distance.cpp LIBS limbic::geometry)
 limbic_add_test(test_world_loading SOURCES test_world_loading.cpp LIBS limbic::geometry)
 limbic_add_test(test_obstacle_index SOURCES test_obstacle_index.cpp LIBS limbic::geometry)
 limbic_add_test(test_world_trust SOURCES test_world_trust.cpp LIBS limbic::geometry)

@@ -1,15 +1,18 @@
-// CollisionChecker::segmentClearance: analytic answers, the sign agrees with segmentFree, and
-// the value is the minimum of the point clearances along the segment.
+// CollisionChecker::segmentClearance: analytic answers, the sign agrees with segmentFree, the
+// value is the minimum of the point clearances along the segment, and it is never above a
+// brute-force point-triangle reference on real meshes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "geometry/collision_checker.h"
 #include "analytic_world.h"
+#include "brute_force_clearance.h"
 #include "temp_world.h"
 
 namespace limbic {
@@ -17,23 +20,23 @@ namespace {
 
 using Eigen::Vector3d;
 constexpr double kTol = 1e-6;
-/// FCL's GJK distance of a capsule converges from above, so it may overstate a little.
-constexpr double kGjkTol = 2e-4;
+/// A sphere body's segment clearance is exact on meshes and within 1e-9 m below on primitives.
+constexpr double kExactTol = 1e-9;
 
 using AnalyticWorld = testing::AnalyticWorld;
 
 TEST_F(AnalyticWorld, PassingBesideAFaceAnEdgeAndASphere) {
   // Box [4, 6]^3: a segment parallel to its +x face, 1 m out, clears it by 1 - 0.5.
-  EXPECT_NEAR(checker_->segmentClearance(Vector3d(7, 3, 5), Vector3d(7, 7, 5)), 0.5, kGjkTol);
+  EXPECT_NEAR(checker_->segmentClearance(Vector3d(7, 3, 5), Vector3d(7, 7, 5)), 0.5, kExactTol);
   // Diagonally past the edge x = 6, y = 6: nearest approach sqrt(2) from the edge.
   EXPECT_NEAR(checker_->segmentClearance(Vector3d(8, 6, 3), Vector3d(6, 8, 7)),
-              std::sqrt(2.0) - 0.5, kGjkTol);
+              std::sqrt(2.0) - 0.5, kExactTol);
   // Past the ball (centre (15, 5, 5), radius 1.5) at 2.5 from its centre; the ends are
   // farther, the middle decides.
   EXPECT_NEAR(checker_->segmentClearance(Vector3d(12, 7.5, 5), Vector3d(18, 7.5, 5)),
-              2.5 - 1.5 - 0.5, kGjkTol);
+              2.5 - 1.5 - 0.5, kExactTol);
   // The mesh cube [24, 26]^3 behaves as the box primitive.
-  EXPECT_NEAR(checker_->segmentClearance(Vector3d(27, 3, 5), Vector3d(27, 7, 5)), 0.5, kGjkTol);
+  EXPECT_NEAR(checker_->segmentClearance(Vector3d(27, 3, 5), Vector3d(27, 7, 5)), 0.5, kExactTol);
 }
 
 TEST_F(AnalyticWorld, ZeroLengthSegmentIsThePointClearance) {
@@ -103,7 +106,7 @@ void expectConsistent(const std::string& name, const RobotBody& body, const Quer
       lowest_m = std::min(lowest_m, checker.clearance(a + (b - a) * (double(k) / steps), scope)
                                         .distance_m);
     }
-    EXPECT_LE(clearance_m, lowest_m + kGjkTol) << name << " segment " << i;
+    EXPECT_LE(clearance_m, lowest_m + kExactTol) << name << " segment " << i;
     EXPECT_GE(clearance_m, lowest_m - 0.5 * (b - a).norm() / steps - kTol)
         << name << " segment " << i;
   }
@@ -128,7 +131,7 @@ TEST_F(AnalyticWorld, GrazingAFaceAgreesWithSegmentFree) {
     const double clearance_m = checker_->segmentClearance(Vector3d(x, 3, 5), Vector3d(x, 7, 5));
     EXPECT_EQ(free, clearance_m > 0.0) << "offset " << offset_m << " clearance " << clearance_m;
     if (offset_m >= 1e-4) {
-      EXPECT_NEAR(clearance_m, offset_m, kGjkTol);
+      EXPECT_NEAR(clearance_m, offset_m, kExactTol);
     }
   }
 }
@@ -185,6 +188,144 @@ TEST(SegmentClearanceShipped, BoxBodyAgreesWithSegmentFree) {
   RobotBody body = RobotBody::sphere(0.3);
   body.box_half_extents_m = Vector3d(0.3, 0.3, 0.1);
   for (const char* name : {"window", "forest"}) expectConsistent(name, body, {}, false);
+}
+
+TEST_F(AnalyticWorld, NearestApproachBetweenSamplesIsFound) {
+  // The segment passes an edge along z (of the mesh cube [24, 26] x [4, 6]^2, then of the box
+  // primitive [4, 6]^3) 1 m out, perpendicular to it, and its nearest point lies midway between
+  // two points at the checker's resolution: sampling there overstated the clearance by
+  // sqrt(1 + (resolution / 2)^2) - 1.
+  const double resolution_m = checker_->segmentResolution();
+  const Vector3d along = Vector3d(1, -1, 0).normalized(), out = Vector3d(1, 1, 0).normalized();
+  for (const Vector3d& edge : {Vector3d(26, 6, 5), Vector3d(6, 6, 5)}) {
+    const Vector3d nearest = edge + out;
+    const Vector3d a = nearest - (4.5 * resolution_m) * along, b = nearest + (3.5 * resolution_m) * along;
+    EXPECT_NEAR(checker_->segmentClearance(a, b), 1.0 - 0.5, kExactTol);
+    const double sampled_m = std::hypot(1.0, 0.5 * resolution_m) - 0.5;
+    EXPECT_LT(checker_->segmentClearance(a, b), sampled_m - 1e-3);
+  }
+}
+
+/// Random free segments in `world`: the clearance is never above the brute-force reference and
+/// within half its point spacing of it.
+void expectAtMostBruteForce(const std::shared_ptr<const World>& world, double radius_m, int segments,
+                            const std::string& what) {
+  const CollisionChecker checker(world, RobotBody::sphere(radius_m));
+  const std::vector<Vector3d> corners = world->staticObstacleTriangles();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto sample = [&] {
+    const Vector3d f(unit(rng), unit(rng), 0.05 + 0.9 * unit(rng));
+    return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
+  };
+  int free_segments = 0, near_segments = 0;
+  for (int i = 0; i < segments; ++i) {
+    const Vector3d a = sample();
+    const Vector3d b = a + (0.2 + 5.8 * unit(rng)) * (sample() - a).normalized();
+    const double clearance_m = checker.segmentClearance(a, b);
+    if (!(clearance_m > 0.0)) continue;
+    ++free_segments;
+    const testing::BruteForceClearance brute = testing::bruteForceSegmentClearance(corners, a, b, radius_m, 3001);
+    if (brute.clearance_m < 0.3) ++near_segments;
+    ASSERT_LE(clearance_m, brute.clearance_m + kExactTol) << what << " segment " << i;
+    ASSERT_GE(clearance_m, brute.clearance_m - 0.5 * brute.spacing_m - kExactTol) << what << " segment " << i;
+  }
+  EXPECT_GT(free_segments, segments / 10) << what;
+  EXPECT_GT(near_segments, 3) << what;
+}
+
+TEST(SegmentClearanceShipped, NeverAboveBruteForceOnShippedMeshes) {
+  for (const char* name : {"forest", "bugtrap", "window", "maze", "building", "narrow_gap", "warehouse"}) {
+    const auto world = World::load(testing::shippedWorld(name));
+    expectAtMostBruteForce(world, world->defaultRobotRadius(), 300, name);
+  }
+}
+
+TEST(SegmentClearanceFineMesh, NeverAboveBruteForceAmongManySmallTriangles) {
+  // A finely tessellated ball (8192 triangles, beyond the size below which point queries scan
+  // triangles), where many triangles are nearly as near as the nearest.
+  testing::TempWorldDir dir;
+  const TriangleMesh ball = sphereMesh(2.0, 128, 32);
+  std::ostringstream obj;
+  for (const Vector3d& v : ball.vertices) obj << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << "\n";
+  for (const Eigen::Vector3i& t : ball.triangles) obj << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << "\n";
+  dir.write("ball.obj", obj.str());
+  const auto world = World::load(dir.write("ball.yaml", R"(
+bounds: {min: [0, 0, 0], max: [10, 10, 10]}
+obstacles:
+  - name: ball
+    mesh: {file: ball.obj}
+    position: [5, 5, 5]
+queries:
+  - {name: q, start: [1, 1, 1], goal: [9, 9, 9]}
+)"));
+  ASSERT_GT(world->triangleCount(), 4096u);
+  expectAtMostBruteForce(world, 0.25, 200, "fine ball");
+}
+
+TEST(SegmentClearanceShipped, BoxBodyIsNeverAboveItsPointClearances) {
+  RobotBody body = RobotBody::sphere(0.3);
+  body.box_half_extents_m = Vector3d(0.3, 0.3, 0.1);
+  const auto world = World::load(testing::shippedWorld("window"));
+  const CollisionChecker checker(world, body);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto sample = [&] {
+    const Vector3d f(unit(rng), unit(rng), 0.05 + 0.9 * unit(rng));
+    return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
+  };
+  const double resolution_m = checker.segmentResolution();
+  int free_segments = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d a = sample();
+    const Vector3d b = a + (0.2 + 4.0 * unit(rng)) * (sample() - a).normalized();
+    const double clearance_m = checker.segmentClearance(a, b);
+    if (!(clearance_m > 0.0)) continue;
+    ++free_segments;
+    const int steps = static_cast<int>(std::ceil((b - a).norm() / (0.05 * resolution_m)));
+    double lowest_m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps; ++k) {
+      lowest_m = std::min(lowest_m, checker.clearance(a + (b - a) * (double(k) / steps)).distance_m);
+    }
+    if (clearance_m == std::numeric_limits<double>::min()) continue;  // a graze segmentFree decided
+    EXPECT_LE(clearance_m, lowest_m + kExactTol) << i;
+    EXPECT_GE(clearance_m, lowest_m - resolution_m / 16.0 - 0.5 * (b - a).norm() / steps - kExactTol) << i;
+  }
+  EXPECT_GT(free_segments, 20);
+}
+
+TEST(TrajectoryClearance, StaticWorldIsThePathClearanceAndMoversAreBoundedBelow) {
+  // A flight along the moving-obstacle world's corridor at 1.5 m/s, 0.6 m above the tallest
+  // mover's top: never above the clearance of dense points along it at their own times, and
+  // within the stated 1e-3 m (plus the dense points' own slack) below it.
+  const auto world = World::load(testing::shippedWorld("moving"));
+  const CollisionChecker checker(world, RobotBody::sphere(0.3));
+  std::vector<Vector3d> points;
+  std::vector<double> times;
+  for (int i = 0; i <= 600; ++i) {
+    points.push_back(Vector3d(1.0 + 0.03 * i, 5.0 + 0.5 * std::sin(0.05 * i), 2.8));
+    times.push_back(0.02 * i);
+  }
+  ASSERT_FALSE(checker.validateTrajectory(points, times));
+  QueryScope frozen;
+  frozen.include_moving = false;
+  EXPECT_DOUBLE_EQ(checker.trajectoryClearance(points, times, frozen), checker.pathClearance(points, frozen));
+  const double reported_m = checker.trajectoryClearance(points, times);
+  double dense_m = std::numeric_limits<double>::infinity();
+  constexpr int kPerSegment = 50;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    for (int k = 0; k <= kPerSegment; ++k) {
+      const double f = static_cast<double>(k) / kPerSegment;
+      QueryScope at;
+      at.time_s = times[i] + f * (times[i + 1] - times[i]);
+      dense_m = std::min(dense_m, checker.clearance(points[i] + f * (points[i + 1] - points[i]), at).distance_m);
+    }
+  }
+  ASSERT_TRUE(std::isfinite(dense_m));
+  EXPECT_LE(reported_m, dense_m + kExactTol);
+  // Between dense points the body moves 0.6 mm and the fastest obstacle well under that.
+  EXPECT_GE(reported_m, dense_m - 1e-3 - 1e-3);
+  EXPECT_THROW(checker.trajectoryClearance(points, {0.0}), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "../geometry/brute_force_clearance.h"
+#include "planning/planner.h"
 #include "planning_fixtures.h"
 
 namespace limbic {
@@ -36,6 +39,31 @@ TEST(PathMetrics, ClearanceIsTheMinimumAlongThePath) {
   EXPECT_LE(min_clearance_m, checker.clearance(path.back()).distance_m);
   EXPECT_LE(min_clearance_m, checker.clearance(0.5 * (path.front() + path.back())).distance_m);
   EXPECT_TRUE(std::isinf(pathMinClearance(checker, {})));
+}
+
+TEST(PathMetrics, ClearanceOfPlannedPathsIsNeverAboveBruteForce) {
+  // Paths planned in shipped worlds: the reported clearance is the least over the continuous
+  // segments, not over samples, so a brute-force reference (many points per segment, every
+  // triangle) never finds the path nearer, and is within half its point spacing of it.
+  for (const char* name : {"forest", "window", "bugtrap", "warehouse"}) {
+    const auto world = testing_fixtures::loadWorld(name);
+    const auto problem = testing_fixtures::problemFor(world);
+    const std::vector<Eigen::Vector3d> corners = world->staticObstacleTriangles();
+    for (const char* planner : {"bel", "rrtconnect"}) {
+      const PlanResult result = makePlanner(planner)->solve(problem);
+      ASSERT_TRUE(result.success()) << name << ' ' << planner;
+      const double reported_m = measurePath(*problem.checker, result.path).min_clearance_m;
+      double brute_m = std::numeric_limits<double>::infinity(), slack_m = 0.0;
+      for (std::size_t i = 1; i < result.path.size(); ++i) {
+        const testing::BruteForceClearance segment = testing::bruteForceSegmentClearance(
+            corners, result.path[i - 1], result.path[i], problem.checker->body().radius_m, 2001);
+        brute_m = std::min(brute_m, segment.clearance_m);
+        slack_m = std::max(slack_m, 0.5 * segment.spacing_m);
+      }
+      EXPECT_LE(reported_m, brute_m + 1e-9) << name << ' ' << planner;
+      EXPECT_GE(reported_m, brute_m - slack_m - 1e-9) << name << ' ' << planner;
+    }
+  }
 }
 
 TEST(PathMetrics, MeasurePathBundlesTheMetrics) {
