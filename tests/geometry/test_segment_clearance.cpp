@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "geometry/collision_checker.h"
 #include "analytic_world.h"
@@ -70,6 +71,27 @@ TEST_F(AnalyticWorld, CountsOneDistanceQuery) {
   EXPECT_EQ(counts.point_checks, 0u);
 }
 
+/// Random segments in a world, starting away from its floor and ceiling.
+class RandomSegments {
+ public:
+  RandomSegments(const World& world, unsigned seed) : world_(world), rng_(seed) {}
+  /// A segment from a random point towards another, of a length in [min_m, min_m + spread_m].
+  std::pair<Vector3d, Vector3d> next(double min_m, double spread_m) {
+    const Vector3d a = sample();
+    const Vector3d b = a + (min_m + spread_m * unit_(rng_)) * (sample() - a).normalized();
+    return {a, b};
+  }
+
+ private:
+  Vector3d sample() {
+    const Vector3d f(unit_(rng_), unit_(rng_), 0.05 + 0.9 * unit_(rng_));
+    return Vector3d(world_.bounds().min + f.cwiseProduct(world_.bounds().extent()));
+  }
+  const World& world_;
+  std::mt19937 rng_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+};
+
 /// Random segments of 0.2 to 8 m in a shipped world: the sign of segmentClearance is
 /// segmentFree's, and on free segments the value lies between the minimum point clearance
 /// along it (dense samples, never below the swept body's distance) and that minimum less the
@@ -78,16 +100,10 @@ void expectConsistent(const std::string& name, const RobotBody& body, const Quer
                       bool check_value) {
   const auto world = World::load(testing::shippedWorld(name));
   const CollisionChecker checker(world, body);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto sample = [&] {
-    const Vector3d f(unit(rng), unit(rng), 0.05 + 0.9 * unit(rng));
-    return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
-  };
+  RandomSegments segments(*world, 11);
   int free_segments = 0, blocked_segments = 0, near_segments = 0;
   for (int i = 0; i < 400; ++i) {
-    const Vector3d a = sample();
-    const Vector3d b = a + (0.2 + 7.8 * unit(rng)) * (sample() - a).normalized();
+    const auto [a, b] = segments.next(0.2, 7.8);
     const bool free = checker.segmentFree(a, b, scope);
     const double clearance_m = checker.segmentClearance(a, b, scope);
     ASSERT_EQ(free, clearance_m > 0.0) << name << " segment " << i << " clearance "
@@ -212,16 +228,10 @@ void expectAtMostBruteForce(const std::shared_ptr<const World>& world, double ra
                             const std::string& what) {
   const CollisionChecker checker(world, RobotBody::sphere(radius_m));
   const std::vector<Vector3d> corners = world->staticObstacleTriangles();
-  std::mt19937 rng(23);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto sample = [&] {
-    const Vector3d f(unit(rng), unit(rng), 0.05 + 0.9 * unit(rng));
-    return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
-  };
+  RandomSegments random(*world, 23);
   int free_segments = 0, near_segments = 0;
   for (int i = 0; i < segments; ++i) {
-    const Vector3d a = sample();
-    const Vector3d b = a + (0.2 + 5.8 * unit(rng)) * (sample() - a).normalized();
+    const auto [a, b] = random.next(0.2, 5.8);
     const double clearance_m = checker.segmentClearance(a, b);
     if (!(clearance_m > 0.0)) continue;
     ++free_segments;
@@ -268,17 +278,11 @@ TEST(SegmentClearanceShipped, BoxBodyIsNeverAboveItsPointClearances) {
   body.box_half_extents_m = Vector3d(0.3, 0.3, 0.1);
   const auto world = World::load(testing::shippedWorld("window"));
   const CollisionChecker checker(world, body);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const auto sample = [&] {
-    const Vector3d f(unit(rng), unit(rng), 0.05 + 0.9 * unit(rng));
-    return Vector3d(world->bounds().min + f.cwiseProduct(world->bounds().extent()));
-  };
+  RandomSegments random(*world, 3);
   const double resolution_m = checker.segmentResolution();
   int free_segments = 0;
   for (int i = 0; i < 200; ++i) {
-    const Vector3d a = sample();
-    const Vector3d b = a + (0.2 + 4.0 * unit(rng)) * (sample() - a).normalized();
+    const auto [a, b] = random.next(0.2, 4.0);
     const double clearance_m = checker.segmentClearance(a, b);
     if (!(clearance_m > 0.0)) continue;
     ++free_segments;
