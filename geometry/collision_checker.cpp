@@ -128,8 +128,8 @@ namespace {
 constexpr double kSampledTolerance = 1.0 / 16.0;
 constexpr int kSampledRefinements = 4;
 /// Likewise a trajectory's clearance to moving obstacles along one of its segments.
-constexpr double kMovingTolerance_m = 1e-3;
-constexpr int kMovingRefinements = 6;
+constexpr double kMovingTolerance_m = 1e-4;
+constexpr int kMovingRefinements = 10;
 
 /// Calls visit(solid, pose) for every obstacle the scope sees at time_s that may reach into
 /// `region` (world frame), in a fixed order: merged static meshes, the static primitives whose
@@ -319,7 +319,11 @@ double CollisionChecker::pathClearance(const std::vector<Eigen::Vector3d>& path,
                                        const QueryScope& scope) const {
   distance_queries_.fetch_add(path.size(), std::memory_order_relaxed);
   std::vector<double> at_m(path.size());
-  for (std::size_t i = 0; i < path.size(); ++i) at_m[i] = nearest(path[i], scope, scope.time_s).distance_m;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    at_m[i] = nearest(path[i], scope, scope.time_s).distance_m;
+    // Outside the bounds is not free: a segment reaching there has segmentClearance <= 0.
+    if (!world_->bounds().contains(path[i])) at_m[i] = std::min(at_m[i], 0.0);
+  }
   double lowest_m = std::numeric_limits<double>::infinity();
   for (const double c : at_m) lowest_m = std::min(lowest_m, c);
   // The clearance is 1-Lipschitz in the body's position, so a segment's minimum is at least

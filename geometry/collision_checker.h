@@ -105,7 +105,7 @@ class CollisionChecker {
   /// part is pathClearance; the moving obstacles' is a certified lower
   /// bound from their clearances at points along the segment, less half the most the gap can
   /// close between two of them (the body's displacement plus the fastest obstacle's travel),
-  /// refined to within 1e-3 m of the least so far. Never above the truth; it may be <= 0 where
+  /// refined to within 1e-4 m of the least so far. Never above the truth; it may be <= 0 where
   /// a moving obstacle passes closer than that bound can resolve though validateTrajectory's
   /// samples miss it. Throws std::invalid_argument if the sizes differ; +infinity when empty.
   double trajectoryClearance(const std::vector<Eigen::Vector3d>& points,

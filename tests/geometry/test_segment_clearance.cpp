@@ -298,10 +298,23 @@ TEST(SegmentClearanceShipped, BoxBodyIsNeverAboveItsPointClearances) {
   EXPECT_GT(free_segments, 20);
 }
 
+TEST_F(AnalyticWorld, PathClearanceIsTheLeastSegmentClearance) {
+  // Past the box edge, the ball and the mesh cube; then a path out of the bounds and back.
+  const std::vector<Vector3d> path = {{2, 8, 5}, {8, 6, 5}, {12, 7.5, 5}, {18, 7.5, 5}, {27, 7, 5}};
+  double least_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path.size(); ++i) least_m = std::min(least_m, checker_->segmentClearance(path[i - 1], path[i]));
+  EXPECT_GT(least_m, 0.0);
+  EXPECT_DOUBLE_EQ(checker_->pathClearance(path), least_m);
+  EXPECT_DOUBLE_EQ(checker_->pathClearance({path[2]}), checker_->clearance(path[2]).distance_m);
+  EXPECT_TRUE(std::isinf(checker_->pathClearance({})));
+  std::vector<Vector3d> leaving = {{10, 5, 8}, {10, 5, 11}, {11, 5, 8}};
+  EXPECT_LE(checker_->pathClearance(leaving), 0.0);
+}
+
 TEST(TrajectoryClearance, StaticWorldIsThePathClearanceAndMoversAreBoundedBelow) {
   // A flight along the moving-obstacle world's corridor at 1.5 m/s, 0.6 m above the tallest
   // mover's top: never above the clearance of dense points along it at their own times, and
-  // within the stated 1e-3 m (plus the dense points' own slack) below it.
+  // within the stated 1e-4 m (plus the dense points' own slack) below it.
   const auto world = World::load(testing::shippedWorld("moving"));
   const CollisionChecker checker(world, RobotBody::sphere(0.3));
   std::vector<Vector3d> points;
@@ -328,7 +341,7 @@ TEST(TrajectoryClearance, StaticWorldIsThePathClearanceAndMoversAreBoundedBelow)
   ASSERT_TRUE(std::isfinite(dense_m));
   EXPECT_LE(reported_m, dense_m + kExactTol);
   // Between dense points the body moves 0.6 mm and the fastest obstacle well under that.
-  EXPECT_GE(reported_m, dense_m - 1e-3 - 1e-3);
+  EXPECT_GE(reported_m, dense_m - 1e-4 - 1e-3);
   EXPECT_THROW(checker.trajectoryClearance(points, {0.0}), std::invalid_argument);
 }
 
