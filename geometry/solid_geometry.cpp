@@ -306,8 +306,10 @@ double SolidGeometry::segmentPartDistance(const Part& part, const Eigen::Vector3
   fcl::DistanceRequestd nearest_request;
   fcl::DistanceResultd nearest;
   const fcl::Capsuled thin(kThinRadius_m, length_m);
-  fcl::distance(part.fcl.get(), fcl::Transform3d::Identity(), &thin, segment_pose,
-                nearest_request, nearest);
+  const double thin_gap_m = fcl::distance(part.fcl.get(), fcl::Transform3d::Identity(), &thin,
+                                          segment_pose, nearest_request, nearest);
+  // Within kThinRadius_m of a triangle (FCL may then name none): 0 is a lower bound.
+  if (thin_gap_m <= 0.0) return std::min(bound_m, 0.0);
   const int count = static_cast<int>(mesh.triangles.size());
   const int guess = nearest.b1 >= 0 && nearest.b1 < count ? nearest.b1 : 0;
   double best_m = std::min(bound_m, exact(guess));

@@ -80,8 +80,9 @@ class SolidGeometry {
   /// bound_m, bound_m otherwise. On a mesh exact: FCL's nearest triangle to the segment (by
   /// GJK) bounds the search, every triangle within that bound is collected by FCL with a
   /// capsule fattened by kCandidateMargin_m, and the distance is computed on them
-  /// (segmentTriangleDistance). On a primitive the least signed distance (negative where the
-  /// segment enters it), a lower bound within kConvexTolerance_m.
+  /// (segmentTriangleDistance); 0 where the segment comes within kThinRadius_m of a triangle.
+  /// On a primitive the least signed distance (negative where the segment enters it), a lower
+  /// bound within kConvexTolerance_m.
   double segmentSurfaceDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                 double bound_m) const;
 

@@ -18,7 +18,8 @@ namespace {
 /// often a refused step is halved before the waypoint is left where it is.
 constexpr int kPushSweeps = 8;
 constexpr int kStepHalvings = 3;
-/// Two clearances of one segment this close are taken as equal (FCL's GJK distance noise).
+/// Two clearances of one segment this close are taken as equal (rounding, and the certified
+/// bounds of primitives and sampled bodies).
 constexpr double kTieTolerance_m = 1e-4;
 /// The certificate of a segment's clearance from point clearances gives up after this many
 /// queries; the capsule distance decides then.
