@@ -61,11 +61,25 @@ std::vector<QueryStatus> queryStatuses(const std::shared_ptr<const World>& world
     const double radius_m = q.robot_radius_m.value_or(world->defaultRobotRadius());
     const CollisionChecker checker(world, RobotBody::sphere(radius_m));
     const auto status = [&checker](const Eigen::Vector3d& p) {
-      return EndpointStatus{checker.pointFree(p), checker.clearance(p).distance_m};
+      return EndpointStatus{checker.endpointFree(p), checker.clearance(p).distance_m};
     };
     out.push_back({&q, radius_m, status(q.start), status(q.goal)});
   }
   return out;
+}
+
+/// What the loader repaired in every mesh obstacle, static and moving.
+MeshRepair totalRepair(const World& world) {
+  MeshRepair total;
+  for (const ObstacleInfo& o : world.staticObstacles()) total += o.repair;
+  for (const ObstacleInfo& o : world.movingObstacles()) total += o.repair;
+  return total;
+}
+
+nlohmann::json repairJson(const MeshRepair& repair) {
+  return {{"collapsed_triangles", repair.collapsed_triangles},
+          {"cancelled_triangles", repair.cancelled_triangles},
+          {"open_parts", repair.open_parts}};
 }
 
 nlohmann::json obstacleJson(const ObstacleInfo& o) {
@@ -75,7 +89,16 @@ nlohmann::json obstacleJson(const ObstacleInfo& o) {
                       {"aabb_min", toJson(o.world_aabb.min())},
                       {"aabb_max", toJson(o.world_aabb.max())}};
   if (o.motion) j["motion"] = motionName(*o.motion);
+  if (o.shape == ShapeKind::kMesh) j["mesh_repair"] = repairJson(o.repair);
   return j;
+}
+
+std::string repairText(const MeshRepair& repair) {
+  std::ostringstream out;
+  out << repair.collapsed_triangles << " repeated triangles collapsed, "
+      << repair.cancelled_triangles << " internal triangles cancelled, " << repair.open_parts
+      << " open parts (blocking surfaces with no interior)";
+  return out.str();
 }
 
 void printJson(const World& world, const std::vector<QueryStatus>& queries) {
@@ -86,6 +109,7 @@ void printJson(const World& world, const std::vector<QueryStatus>& queries) {
                       {"robot_radius_m", world.defaultRobotRadius()},
                       {"solvable", world.solvable()},
                       {"triangles", world.triangleCount()},
+                      {"mesh_repair", repairJson(totalRepair(world))},
                       {"static_obstacles", nlohmann::json::array()},
                       {"moving_obstacles", nlohmann::json::array()},
                       {"queries", nlohmann::json::array()}};
@@ -110,6 +134,10 @@ void printObstacle(const ObstacleInfo& o) {
   if (o.shape == ShapeKind::kMesh) std::cout << o.triangles << " triangles, ";
   std::cout << "box " << text(o.world_aabb.min()) << " .. " << text(o.world_aabb.max())
             << (o.motion ? " at t = 0" : "") << "\n";
+  const MeshRepair& r = o.repair;
+  if (r.collapsed_triangles + r.cancelled_triangles + r.open_parts > 0) {
+    std::cout << "    repaired: " << repairText(r) << "\n";
+  }
 }
 
 void printText(const World& world, const std::vector<QueryStatus>& queries) {
@@ -120,7 +148,8 @@ void printText(const World& world, const std::vector<QueryStatus>& queries) {
             << "robot radius: " << world.defaultRobotRadius() << " m (default)\n"
             << "solvable: " << (world.solvable() ? "yes" : "no (built to have no path)") << "\n"
             << "static obstacles: " << world.staticObstacles().size() << ", "
-            << world.triangleCount() << " mesh triangles in all\n";
+            << world.triangleCount() << " mesh triangles in all\n"
+            << "mesh repair: " << repairText(totalRepair(world)) << "\n";
   for (const ObstacleInfo& o : world.staticObstacles()) printObstacle(o);
   std::cout << "moving obstacles: " << world.movingObstacles().size() << "\n";
   for (const ObstacleInfo& o : world.movingObstacles()) printObstacle(o);

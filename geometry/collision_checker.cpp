@@ -8,6 +8,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "geometry/world_impl.h"
@@ -33,8 +34,9 @@ struct CollisionChecker::BodyModel {
   static constexpr double kProbeRadius_m = 1e-6;
   /// The swept sphere is checked this much fatter: FCL's capsule-triangle test is GJK-based
   /// and lets contacts of up to ~1e-7 m through, which the exact sphere-triangle test of
-  /// pointFree would flag. With the margin every point of a free segment is pointFree.
-  static constexpr double kSweepMargin_m = 1e-5;
+  /// pointFree would flag. With the margin every point of a free segment is pointFree, and
+  /// being half the free tolerance, a segment can leave every endpointFree point.
+  static constexpr double kSweepMargin_m = 0.5 * kFreeTolerance_m;
 
   explicit BodyModel(const RobotBody& body)
       : is_sphere(!body.box_half_extents_m), bounding_radius_m(body.boundingRadius()) {
@@ -166,20 +168,47 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const World> world, RobotBody
     throw std::invalid_argument("CollisionChecker: robot body dimensions must be > 0");
   }
   model_ = std::make_shared<const BodyModel>(body_);
+  RobotBody grown = body_;
+  grown.radius_m += kFreeTolerance_m;
+  // A box grown by the tolerance on every side holds the body's tolerance neighbourhood.
+  if (grown.box_half_extents_m) grown.box_half_extents_m->array() += kFreeTolerance_m;
+  endpoint_model_ = std::make_shared<const BodyModel>(grown);
 }
 
 bool CollisionChecker::collides(const Eigen::Vector3d& p, const QueryScope& scope,
                                 double time_s) const {
-  return anyObstacleNear(world_->impl(), scope, time_s,
-                         boxAround(p, p, model_->bounding_radius_m),
+  return collides(*model_, p, scope, time_s);
+}
+
+bool CollisionChecker::collides(const BodyModel& model, const Eigen::Vector3d& p,
+                                const QueryScope& scope, double time_s) const {
+  return anyObstacleNear(world_->impl(), scope, time_s, boxAround(p, p, model.bounding_radius_m),
                          [&](const SolidGeometry& solid, const Eigen::Isometry3d& pose) {
-                           return model_->collides(solid, pose, p);
+                           return model.collides(solid, pose, p);
                          });
 }
 
 bool CollisionChecker::pointFree(const Eigen::Vector3d& p, const QueryScope& scope) const {
   point_checks_.fetch_add(1, std::memory_order_relaxed);
   return world_->bounds().contains(p) && !collides(p, scope, scope.time_s);
+}
+
+bool CollisionChecker::endpointFree(const Eigen::Vector3d& p, const QueryScope& scope) const {
+  point_checks_.fetch_add(1, std::memory_order_relaxed);
+  return world_->bounds().contains(p) && !collides(*endpoint_model_, p, scope, scope.time_s);
+}
+
+std::optional<std::string> CollisionChecker::endpointDefect(const Eigen::Vector3d& p,
+                                                            const QueryScope& scope) const {
+  if (endpointFree(p, scope)) return std::nullopt;
+  if (!world_->bounds().contains(p)) return std::string("outside the bounds");
+  std::ostringstream why;
+  const bool touching = collides(p, scope, scope.time_s);
+  why << (touching ? "in collision" : "too close to an obstacle to leave") << " for robot radius "
+      << body_.radius_m << " m (clearance " << nearest(p, scope, scope.time_s).distance_m << " m";
+  if (!touching) why << "; free needs more than " << kFreeTolerance_m << " m";
+  why << ")";
+  return why.str();
 }
 
 ClearanceResult CollisionChecker::clearance(const Eigen::Vector3d& p,

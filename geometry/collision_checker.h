@@ -8,11 +8,19 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "geometry/world.h"
 
 namespace limbic {
+
+/// The one tolerance of "free" for a start, a goal or a flight's end: its clearance must exceed
+/// this. segmentFree() sweeps the body half this much fatter (FCL's swept test lets contacts of
+/// ~1e-7 m through), so a segment from a point this free, heading away from the obstacles,
+/// passes: a point called free is a point a planner can leave. A point nearer than this to an
+/// obstacle (though touching none) would be a start no planner could move from.
+inline constexpr double kFreeTolerance_m = 2e-5;
 
 /// The robot's collision body, centred on its position. A sphere always; a box (axis-aligned
 /// in the world frame, since the planners reason about positions only) when half_extents is set.
@@ -69,8 +77,17 @@ class CollisionChecker {
   const RobotBody& body() const { return body_; }
 
   /// Inside the bounds and touching no obstacle (scope.max_range_m does not apply: a touching
-  /// obstacle is always in range). Counts one point check.
+  /// obstacle is always in range): a state a path may pass through. Counts one point check.
   bool pointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
+  /// Free with room to leave: inside the bounds and the body grown by kFreeTolerance_m touches
+  /// no obstacle. What `limbic world` calls free and what every planner and flight requires of
+  /// its start and goal. Counts one point check.
+  bool endpointFree(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
+  /// Why p cannot be a start or goal ("outside the bounds", "in collision for robot radius
+  /// R m (clearance C m)", or "within kFreeTolerance_m of an obstacle ..."), or nullopt when
+  /// endpointFree(p, scope). Counts as endpointFree, plus a distance query when not free.
+  std::optional<std::string> endpointDefect(const Eigen::Vector3d& p,
+                                            const QueryScope& scope = {}) const;
   /// Counts one distance query.
   ClearanceResult clearance(const Eigen::Vector3d& p, const QueryScope& scope = {}) const;
   /// Segment a -> b with moving obstacles held at scope.time_s. Exact for a sphere body (the
@@ -115,8 +132,11 @@ class CollisionChecker {
   /// FCL shapes of the body; defined in collision_checker.cpp so FCL stays out of this header.
   struct BodyModel;
 
-  /// Collision of the body centred at p, without counting (the public queries count).
+  /// Collision of the body (`model`, the body's own by default) centred at p, without counting
+  /// (the public queries count).
   bool collides(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
+  bool collides(const BodyModel& model, const Eigen::Vector3d& p, const QueryScope& scope,
+                double time_s) const;
   /// Nearest obstacle at time_s, without counting.
   ClearanceResult nearest(const Eigen::Vector3d& p, const QueryScope& scope, double time_s) const;
   /// True when a -> b can be checked exactly: a sphere body, obstacles frozen along the
@@ -148,6 +168,7 @@ class CollisionChecker {
   std::shared_ptr<const World> world_;
   RobotBody body_;
   std::shared_ptr<const BodyModel> model_;
+  std::shared_ptr<const BodyModel> endpoint_model_;  ///< the body grown by kFreeTolerance_m
   mutable std::atomic<std::uint64_t> point_checks_{0};
   mutable std::atomic<std::uint64_t> distance_queries_{0};
   mutable std::atomic<std::uint64_t> segment_checks_{0};

@@ -4,6 +4,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -15,6 +16,8 @@
 #include <map>
 #include <sstream>
 #include <vector>
+
+#include "geometry/mesh_file_checks.h"
 
 namespace limbic {
 
@@ -199,14 +202,19 @@ std::optional<std::string> plyDefect(const std::string& path) {
   return binaryPlyBodyDefect(in, header, std::filesystem::file_size(path));
 }
 
-/// The formats limbic reads, chosen by extension: each reader is fuzzed in CI. Debian's
-/// assimp 5.2 has dozens more, found by content sniffing too, and the fuzzer crashed them
-/// (its OFF reader, say) faster than they could be guarded.
-std::optional<std::string> unsupportedFormat(const std::string& extension) {
-  if (extension == ".obj" || extension == ".stl" || extension == ".ply") return std::nullopt;
+/// Why the file must not be given to assimp: an extension limbic does not read, or what the
+/// format's own pre-validation finds. Each reader is fuzzed in CI; Debian's assimp 5.2 has
+/// dozens more, found by content sniffing too, and the fuzzer crashed them (its OFF reader,
+/// say) faster than they could be guarded.
+std::optional<std::string> formatDefect(const std::string& path, const std::string& extension) {
+  if (extension == ".obj" || extension == ".stl") return std::nullopt;
+  if (extension == ".ply") return plyDefect(path);
+  if (extension == ".dae") return daeDefect(path);
+  if (extension == ".gltf") return gltfDefect(path);
+  if (extension == ".glb") return glbDefect(path);
   const std::string what = extension.empty() ? std::string("no file extension")
                                              : "unsupported format '" + extension + "'";
-  return what + " (limbic reads .obj, .stl and .ply)";
+  return what + " (limbic reads .obj, .stl, .ply, .dae, .gltf and .glb)";
 }
 
 void requireIndexedFaces(const aiScene& scene, const std::string& path) {
@@ -226,17 +234,18 @@ void requireIndexedFaces(const aiScene& scene, const std::string& path) {
 
 }  // namespace
 
-TriangleMesh loadMeshFile(const std::string& path) {
+TriangleMesh loadMeshFile(const std::string& path, const MeshLoadOptions& options) {
   if (const std::optional<std::string> why = notARegularFile(path)) {
     throw MeshLoadError("mesh '" + path + "': " + *why);
   }
   const std::string extension = lowercaseExtension(path);
-  std::optional<std::string> why = unsupportedFormat(extension);
-  if (!why && extension == ".ply") why = plyDefect(path);
-  if (why) throw MeshLoadError("mesh '" + path + "': " + *why);
+  if (const std::optional<std::string> why = formatDefect(path, extension)) {
+    throw MeshLoadError("mesh '" + path + "': " + *why);
+  }
   Assimp::Importer importer;
   // Meshes are geometry only: drop points and lines so that only triangles remain.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, options.up_axis.has_value());
   // Read first and post-process after checking the faces: assimp's triangulation aborts the
   // process (ai_assert) on a face without indices, which some malformed files declare.
   if (importer.ReadFile(path, 0) == nullptr) {
@@ -264,6 +273,11 @@ TriangleMesh loadMeshFile(const std::string& path) {
                                   offset + static_cast<int>(face.mIndices[1]),
                                   offset + static_cast<int>(face.mIndices[2]));
     }
+  }
+  if (options.up_axis == UpAxis::kY) {
+    Eigen::Matrix3d y_to_z;
+    y_to_z << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    mesh = mesh.transformed(Eigen::Affine3d(y_to_z));
   }
   // Coordinates are checked against the world's range once scale and pose are applied.
   if (const std::optional<std::string> why =

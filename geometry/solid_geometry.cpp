@@ -125,12 +125,15 @@ SolidGeometry SolidGeometry::fromMeshes(const std::vector<TriangleMesh>& meshes)
   SolidGeometry solid;
   for (const TriangleMesh& mesh : meshes) {
     solid.triangles_.append(mesh);
-    std::vector<TriangleMesh> parts = connectedParts(mesh);
+    MeshRepair repair;
+    std::vector<RepairedPart> parts;
+    for (const TriangleMesh& part : connectedParts(mesh)) parts.push_back(repairPart(part, repair));
     for (ClosedSolid& closed : closedSolids(parts)) solid.closed_parts_.push_back(std::move(closed));
-    for (TriangleMesh& part : parts) {
-      const Eigen::AlignedBox3d box = part.boundingBox();
-      solid.parts_.push_back({makeBvh(part), std::move(part), box});
+    for (RepairedPart& part : parts) {
+      const Eigen::AlignedBox3d box = part.mesh.boundingBox();
+      solid.parts_.push_back({makeBvh(part.mesh), std::move(part.mesh), box});
     }
+    solid.repairs_.push_back(repair);
   }
   if (solid.parts_.empty()) throw std::invalid_argument("SolidGeometry: no triangles");
   solid.local_box_ = solid.triangles_.boundingBox();

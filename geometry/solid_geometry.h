@@ -47,12 +47,16 @@ class SolidGeometry {
   /// Meshes already in the solid's frame (pose and scale applied by the caller). Each mesh's
   /// closed parts are oriented on their own (see closedSolids()), so one file wound inside
   /// out does not turn another's bodies into cavities.
+  /// Each mesh is repaired first (see repairPart()): the collision trees hold the repaired
+  /// triangles, triangles() the given ones.
   static SolidGeometry fromMeshes(const std::vector<TriangleMesh>& meshes);
   static SolidGeometry fromPrimitive(const Primitive& primitive);
 
   /// Every triangle (primitives tessellated), for plots.
   const TriangleMesh& triangles() const { return triangles_; }
   const Eigen::AlignedBox3d& localBox() const { return local_box_; }
+  /// What the repair changed in each mesh given to fromMeshes(), in order (empty for a primitive).
+  const std::vector<MeshRepair>& repairs() const { return repairs_; }
 
   /// True when p (own frame) is in the interior of the solid: of a primitive, or of a closed
   /// part of a mesh. Open mesh parts have no interior.
@@ -101,6 +105,7 @@ class SolidGeometry {
   BoxIndex closed_index_;
   TriangleMesh triangles_;
   Eigen::AlignedBox3d local_box_;
+  std::vector<MeshRepair> repairs_;
 };
 
 }  // namespace limbic

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -232,41 +233,208 @@ std::vector<TriangleMesh> connectedParts(const TriangleMesh& mesh) {
   return parts;
 }
 
-bool isClosed(const TriangleMesh& mesh) {
-  const std::vector<int> ids = weldedVertexIds(mesh.vertices);
-  std::unordered_map<std::uint64_t, int> uses;  // edge (low id, high id) -> triangles using it
-  uses.reserve(3 * mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles) {
+namespace {
+
+/// How often the triangles use one undirected edge, and forward minus backward uses.
+struct EdgeUse {
+  int count = 0;
+  int net = 0;
+};
+
+/// Edge uses of triangles given by welded vertex ids.
+std::unordered_map<std::uint64_t, EdgeUse> edgeUses(const std::vector<Eigen::Vector3i>& welded) {
+  std::unordered_map<std::uint64_t, EdgeUse> uses;
+  uses.reserve(3 * welded.size());
+  for (const Eigen::Vector3i& t : welded) {
     for (int k = 0; k < 3; ++k) {
-      const auto a = static_cast<std::uint32_t>(ids[t[k]]);
-      const auto b = static_cast<std::uint32_t>(ids[t[(k + 1) % 3]]);
-      ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+      const auto a = static_cast<std::uint32_t>(t[k]);
+      const auto b = static_cast<std::uint32_t>(t[(k + 1) % 3]);
+      EdgeUse& use = uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+      ++use.count;
+      use.net += a < b ? 1 : -1;
     }
   }
-  for (const auto& [edge, count] : uses) {
-    if (count != 2) return false;
+  return uses;
+}
+
+bool everyEdgeEven(const std::unordered_map<std::uint64_t, EdgeUse>& uses) {
+  return !uses.empty() && std::all_of(uses.begin(), uses.end(),
+                                      [](const auto& use) { return use.second.count % 2 == 0; });
+}
+
+bool everyEdgeBalanced(const std::unordered_map<std::uint64_t, EdgeUse>& uses) {
+  return std::all_of(uses.begin(), uses.end(), [](const auto& use) { return use.second.net == 0; });
+}
+
+Eigen::Vector3i weldedTriangle(const std::vector<int>& ids, const Eigen::Vector3i& t) {
+  return {ids[t[0]], ids[t[1]], ids[t[2]]};
+}
+
+/// Triangles of one part on the same three welded corners, by orientation (0 or 1).
+struct CoincidentGroup {
+  std::array<int, 2> first = {-1, -1};  ///< first triangle of each orientation
+  std::array<int, 2> count = {0, 0};
+  int first_orientation = 0;
+
+  bool bothOrientations() const { return count[0] > 0 && count[1] > 0; }
+  int total() const { return count[0] + count[1]; }
+  /// The triangle that stands for the group when it is collapsed.
+  int representative() const {
+    const int majority = count[0] == count[1] ? first_orientation : (count[0] > count[1] ? 0 : 1);
+    return first[majority];
   }
-  return !mesh.empty();
+};
+
+bool hasCoincidingCorners(const Eigen::Vector3i& t) {
+  return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+}
+
+/// Groups of coincident triangles in order of first appearance. A triangle with two welded
+/// corners equal is a segment that bounds nothing: it is in no group but listed in `segments`.
+std::vector<CoincidentGroup> coincidentGroups(const std::vector<Eigen::Vector3i>& welded,
+                                              std::vector<int>& segments) {
+  std::map<std::array<int, 3>, std::size_t> group_of_corners;
+  std::vector<CoincidentGroup> groups;
+  for (int i = 0; i < static_cast<int>(welded.size()); ++i) {
+    const Eigen::Vector3i& t = welded[i];
+    if (hasCoincidingCorners(t)) {
+      segments.push_back(i);
+      continue;
+    }
+    // Rotated to start at the smallest id, the orientation is whether the rest ascend.
+    int lowest = 0;
+    t.minCoeff(&lowest);
+    const int next = t[(lowest + 1) % 3], last = t[(lowest + 2) % 3];
+    const int orientation = next < last ? 0 : 1;
+    const auto inserted = group_of_corners.emplace(
+        std::array<int, 3>{t[lowest], std::min(next, last), std::max(next, last)}, groups.size());
+    if (inserted.second) {
+      groups.emplace_back();
+      groups.back().first_orientation = orientation;
+    }
+    CoincidentGroup& group = groups[inserted.first->second];
+    if (group.first[orientation] < 0) group.first[orientation] = i;
+    ++group.count[orientation];
+  }
+  return groups;
+}
+
+/// The part's triangles `kept` (indices), with only the vertices they use.
+TriangleMesh selectTriangles(const TriangleMesh& part, const std::vector<int>& kept) {
+  TriangleMesh out;
+  std::vector<int> index_in_out(part.vertices.size(), -1);
+  for (const int i : kept) {
+    Eigen::Vector3i local;
+    for (int k = 0; k < 3; ++k) {
+      int& index = index_in_out[part.triangles[i][k]];
+      if (index < 0) {
+        index = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(part.vertices[part.triangles[i][k]]);
+      }
+      local[k] = index;
+    }
+    out.triangles.push_back(local);
+  }
+  return out;
+}
+
+/// A choice of triangles for a part and whether they close it.
+struct Selection {
+  std::vector<int> kept;
+  bool closed = false;
+};
+
+/// One triangle per group (none of a group with both orientations, if cancelling), then the
+/// segments, which stay as surfaces but take no part in the closedness test.
+Selection select(const std::vector<CoincidentGroup>& groups, const std::vector<int>& segments,
+                 const std::vector<Eigen::Vector3i>& welded, bool cancel_opposite_pairs) {
+  Selection selection;
+  std::vector<Eigen::Vector3i> kept_welded;
+  for (const CoincidentGroup& group : groups) {
+    if (cancel_opposite_pairs && group.bothOrientations()) continue;
+    selection.kept.push_back(group.representative());
+    kept_welded.push_back(welded[group.representative()]);
+  }
+  selection.closed = everyEdgeEven(edgeUses(kept_welded));
+  selection.kept.insert(selection.kept.end(), segments.begin(), segments.end());
+  return selection;
+}
+
+std::size_t cancelledTriangles(const std::vector<CoincidentGroup>& groups) {
+  std::size_t cancelled = 0;
+  for (const CoincidentGroup& group : groups) cancelled += group.bothOrientations() ? group.total() : 0;
+  return cancelled;
+}
+
+}  // namespace
+
+bool isClosed(const TriangleMesh& mesh) {
+  const std::vector<int> ids = weldedVertexIds(mesh.vertices);
+  std::vector<Eigen::Vector3i> welded;
+  welded.reserve(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    if (!hasCoincidingCorners(weldedTriangle(ids, t))) welded.push_back(weldedTriangle(ids, t));
+  }
+  return everyEdgeEven(edgeUses(welded));
+}
+
+MeshRepair& MeshRepair::operator+=(const MeshRepair& other) {
+  collapsed_triangles += other.collapsed_triangles;
+  cancelled_triangles += other.cancelled_triangles;
+  open_parts += other.open_parts;
+  return *this;
+}
+
+RepairedPart repairPart(const TriangleMesh& part, MeshRepair& repair) {
+  const std::vector<int> ids = weldedVertexIds(part.vertices);
+  std::vector<Eigen::Vector3i> welded;
+  welded.reserve(part.triangles.size());
+  for (const Eigen::Vector3i& t : part.triangles) welded.push_back(weldedTriangle(ids, t));
+  std::vector<int> segments;
+  const std::vector<CoincidentGroup> groups = coincidentGroups(welded, segments);
+  const Selection collapsed = select(groups, segments, welded, false);
+  if (!collapsed.closed && cancelledTriangles(groups) > 0) {
+    const Selection cancelled = select(groups, segments, welded, true);
+    if (cancelled.closed) {
+      repair.cancelled_triangles += cancelledTriangles(groups);
+      repair.collapsed_triangles +=
+          part.triangles.size() - cancelled.kept.size() - cancelledTriangles(groups);
+      return {selectTriangles(part, cancelled.kept), true};
+    }
+  }
+  repair.collapsed_triangles += part.triangles.size() - collapsed.kept.size();
+  if (!collapsed.closed) ++repair.open_parts;
+  return {selectTriangles(part, collapsed.kept), collapsed.closed};
 }
 
 std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh) {
-  return closedSolids(connectedParts(mesh));
+  std::vector<RepairedPart> parts;
+  MeshRepair unused;
+  for (const TriangleMesh& part : connectedParts(mesh)) parts.push_back(repairPart(part, unused));
+  return closedSolids(parts);
 }
 
-std::vector<ClosedSolid> closedSolids(const std::vector<TriangleMesh>& parts) {
+std::vector<ClosedSolid> closedSolids(const std::vector<RepairedPart>& parts) {
   std::vector<ClosedSolid> solids;
-  for (const TriangleMesh& part : parts) {
-    if (!isClosed(part)) continue;
+  for (const RepairedPart& part : parts) {
+    if (!part.closed) continue;
     std::vector<std::array<Eigen::Vector3d, 3>> corners;
-    for (const Eigen::Vector3i& t : part.triangles) {
-      corners.push_back({part.vertices[t[0]], part.vertices[t[1]], part.vertices[t[2]]});
+    std::vector<Eigen::Vector3i> welded;
+    const std::vector<int> ids = weldedVertexIds(part.mesh.vertices);
+    for (const Eigen::Vector3i& t : part.mesh.triangles) {
+      corners.push_back({part.mesh.vertices[t[0]], part.mesh.vertices[t[1]], part.mesh.vertices[t[2]]});
+      if (!hasCoincidingCorners(weldedTriangle(ids, t))) welded.push_back(weldedTriangle(ids, t));
     }
-    solids.emplace_back(std::move(corners), part.boundingBox());
+    solids.emplace_back(std::move(corners), part.mesh.boundingBox(),
+                        everyEdgeBalanced(edgeUses(welded)));
   }
   double total_volume = 0.0;
-  for (const ClosedSolid& s : solids) total_volume += s.signedVolume();
+  for (const ClosedSolid& s : solids) total_volume += s.consistentlyWound() ? s.signedVolume() : 0.0;
   const int file_winding = total_volume < 0.0 ? -1 : 1;
-  for (ClosedSolid& s : solids) s.setOrientation(file_winding * (s.signedVolume() < 0.0 ? -1 : 1));
+  for (ClosedSolid& s : solids) {
+    const int sign = s.signedVolume() < 0.0 ? -1 : 1;
+    s.setOrientation(s.consistentlyWound() ? file_winding * sign : 1);
+  }
   return solids;
 }
 
@@ -286,8 +454,8 @@ double ClosedSolid::signedVolume() const {
 }
 
 ClosedSolid::ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles,
-                         Eigen::AlignedBox3d box)
-    : triangles_(std::move(triangles)), box_(box) {}
+                         Eigen::AlignedBox3d box, bool consistently_wound)
+    : triangles_(std::move(triangles)), box_(box), consistently_wound_(consistently_wound) {}
 
 bool ClosedSolid::contains(const Eigen::Vector3d& p) const {
   if (!box_.contains(p)) return false;

@@ -42,15 +42,20 @@ TriangleMesh sphereMesh(double radius_m, int slices = 16, int stacks = 8);
 /// Closed cylinder along z, centred on the origin (FCL's convention), `sides` facets.
 TriangleMesh cylinderMesh(double radius_m, double height_m, int sides = 16);
 
-/// One connected, closed (watertight) part of a mesh: it bounds a region of space.
-/// Invariant: every edge of `triangles` is shared by exactly two of its triangles.
+/// One closed part of a mesh: it bounds a region of space.
+/// Invariant: every edge of `triangles` is used by an even number of them, and no two of them
+/// lie on the same three corners (so that ray parity decides inside from outside).
 class ClosedSolid {
  public:
-  ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles, Eigen::AlignedBox3d box);
+  ClosedSolid(std::vector<std::array<Eigen::Vector3d, 3>> triangles, Eigen::AlignedBox3d box,
+              bool consistently_wound = true);
   const Eigen::AlignedBox3d& boundingBox() const { return box_; }
   /// Volume enclosed, positive when the triangles face outwards (counter-clockwise seen from
   /// outside), negative for an inward-facing surface such as the wall of a cavity.
   double signedVolume() const;
+  /// False when some edge is not used equally often in each direction: the sign of
+  /// signedVolume() then says nothing about which side is inside.
+  bool consistentlyWound() const { return consistently_wound_; }
   /// +1 for a body, -1 for a cavity (see closedSolids()).
   int orientation() const { return orientation_; }
   void setOrientation(int orientation) {
@@ -65,23 +70,56 @@ class ClosedSolid {
   int crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
   std::vector<std::array<Eigen::Vector3d, 3>> triangles_;
   Eigen::AlignedBox3d box_;
+  bool consistently_wound_ = true;
   int orientation_ = 1;
 };
 
 /// Edge-connected components of `mesh` (vertices at equal positions count as shared, so that
 /// closedness does not depend on whether the format, e.g. STL, shares vertices), in a fixed order.
 std::vector<TriangleMesh> connectedParts(const TriangleMesh& mesh);
-/// True when every edge is shared by exactly two triangles (a watertight surface).
+/// True when every edge (vertices welded by position) is used by an even, non-zero number of
+/// triangles: a surface without boundary, mod 2. A triangle with two coinciding corners is a
+/// segment that bounds nothing and is left out of the count (and stays a surface). Two cubes sharing only an edge pass (that
+/// edge is used four times) and ray parity stays exact for them; a surface whose triangles
+/// repeat also passes, which is why closedSolids() collapses repeated triangles first.
 bool isClosed(const TriangleMesh& mesh);
 
-/// Splits `mesh` into edge-connected components and keeps those that are closed. Open parts
-/// (a single wall plane, a terrain sheet) bound no volume and are only surfaces.
-/// Each part's orientation is the sign of its volume, so an inward-facing part nested in an
-/// outward one is a cavity (a hollow shell); if the parts' volumes sum to a negative number
-/// the file is taken to be wound inside out and every orientation is flipped.
+/// What closedSolids() changed to find the solids a mesh describes, and what stayed open.
+struct MeshRepair {
+  /// Dropped as a repeat of another triangle on the same three corners (either orientation).
+  std::size_t collapsed_triangles = 0;
+  /// Internal faces removed: coincident triangles of opposite orientation, each listed by one
+  /// of two bodies that share the face, cancelled so that the part bounds the bodies' union.
+  std::size_t cancelled_triangles = 0;
+  /// Parts that stay open after repair (a sheet, terrain, a box missing a face, overlapping
+  /// partial faces): blocking surfaces with no interior.
+  std::size_t open_parts = 0;
+
+  MeshRepair& operator+=(const MeshRepair& other);
+};
+
+/// One edge-connected part after repair. Repeated triangles on the same corners are collapsed
+/// to one (of the orientation most of them have, the first one's on a tie). If that leaves the
+/// part open, coincident pairs of opposite orientation are cancelled instead (a face shared by
+/// two bodies), and that is kept when it closes the part. `mesh` is the closed result, or the
+/// collapsed surface of a part that stays open.
+struct RepairedPart {
+  TriangleMesh mesh;
+  bool closed = false;
+};
+/// Repairs one part of connectedParts() and adds what it changed to `repair`.
+RepairedPart repairPart(const TriangleMesh& part, MeshRepair& repair);
+
+/// Splits `mesh` into edge-connected components, repairs each (repairPart()) and keeps those
+/// that are closed. Open parts (a single wall plane, a terrain sheet) bound no volume and are
+/// only surfaces. Each part's orientation is the sign of its volume, so an inward-facing part
+/// nested in an outward one is a cavity (a hollow shell); if the consistently wound parts'
+/// volumes sum to a negative number the file is taken to be wound inside out and every
+/// orientation is flipped. A part whose triangles are not consistently wound has no sign to
+/// trust and is a body (the side on which nothing is called free that might be solid).
 std::vector<ClosedSolid> closedSolids(const TriangleMesh& mesh);
-/// As above for a mesh already split by connectedParts().
-std::vector<ClosedSolid> closedSolids(const std::vector<TriangleMesh>& parts);
+/// As above for parts already repaired; open ones are skipped.
+std::vector<ClosedSolid> closedSolids(const std::vector<RepairedPart>& parts);
 
 /// Generalised winding number of a mesh's closed parts: p is inside the solid when the
 /// orientations of the parts containing it sum to > 0 (overlapping bodies count once,

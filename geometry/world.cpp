@@ -201,10 +201,12 @@ class WorldParser {
     ShapeSpec spec;
     const std::string kind = found;
     if (kind == "mesh") {
-      expectKeys(params, shape_path, {"file", "scale"});
+      expectKeys(params, shape_path, {"file", "scale", "up_axis"});
       spec.kind = ShapeKind::kMesh;
       const std::string file_path = child(shape_path, "file");
-      spec.mesh = meshFile(required(params, "file", shape_path), file_path);
+      MeshLoadOptions options;
+      if (params["up_axis"]) options.up_axis = upAxis(params["up_axis"], child(shape_path, "up_axis"));
+      spec.mesh = meshFile(required(params, "file", shape_path), file_path, options);
       if (params["scale"]) {
         const std::string scale_path = child(shape_path, "scale");
         const Eigen::Vector3d s = scale(params["scale"], scale_path);
@@ -236,12 +238,20 @@ class WorldParser {
     return spec;
   }
 
-  TriangleMesh meshFile(const YAML::Node& node, const std::string& path) const {
+  UpAxis upAxis(const YAML::Node& node, const std::string& path) const {
+    const std::string axis = text(node, path);
+    if (axis == "y") return UpAxis::kY;
+    if (axis == "z") return UpAxis::kZ;
+    fail(path, "expected y or z, got '" + axis + "'");
+  }
+
+  TriangleMesh meshFile(const YAML::Node& node, const std::string& path,
+                        const MeshLoadOptions& options) const {
     const std::string relative = text(node, path);
     const std::filesystem::path file = std::filesystem::path(path_).parent_path() / relative;
     report("reading mesh " + file.string());
     try {
-      return loadMeshFile(file.string());
+      return loadMeshFile(file.string(), options);
     } catch (const MeshLoadError& e) {
       fail(path, e.what());
     }
@@ -267,6 +277,7 @@ class WorldParser {
   void parseStatic(const YAML::Node& list, World::Impl& impl) const {
     expectSequence(list, "obstacles");
     std::vector<TriangleMesh> meshes;
+    std::vector<std::size_t> mesh_info;  // static_info index of each of `meshes`
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string path = item("obstacles", i);
       const YAML::Node entry = list[i];
@@ -286,6 +297,7 @@ class WorldParser {
         info.triangles = placed.triangles.size();
         info.world_aabb = placed.boundingBox();
         meshes.push_back(placed);
+        mesh_info.push_back(impl.static_info.size());
       } else {
         PlacedSolid solid{SolidGeometry::fromPrimitive(spec.primitive), pose};
         info.world_aabb = transformedBox(solid.geometry.localBox(), pose);
@@ -299,6 +311,9 @@ class WorldParser {
       for (const TriangleMesh& mesh : meshes) triangles += mesh.triangles.size();
       report("building collision trees for " + std::to_string(triangles) + " triangles");
       impl.static_meshes = SolidGeometry::fromMeshes(meshes);
+      for (std::size_t m = 0; m < meshes.size(); ++m) {
+        impl.static_info[mesh_info[m]].repair = impl.static_meshes->repairs()[m];
+      }
     }
     std::vector<Eigen::AlignedBox3d> primitive_boxes;
     for (const PlacedSolid& solid : impl.static_primitives) {
@@ -328,6 +343,7 @@ class WorldParser {
       info.triangles = triangles;
       info.world_aabb = transformedBox(solid.geometry.localBox(), solid.poseAt(0.0));
       info.motion = solid.motion.kind();
+      if (spec.kind == ShapeKind::kMesh) info.repair = solid.geometry.repairs().front();
       impl.triangle_count += triangles;
       impl.moving_info.push_back(std::move(info));
       impl.moving.push_back(std::move(solid));
@@ -418,8 +434,9 @@ class WorldParser {
   const LoadProgress& progress_;
 };
 
-/// Start and goal of every query must be inside the bounds and free for the query's robot at
-/// t = 0 (moving obstacles included), or no planner could be fairly asked to solve it.
+/// Start and goal of every query must be inside the bounds and free (endpointFree) for the
+/// query's robot at t = 0 (moving obstacles included), or no planner could be fairly asked to
+/// solve it.
 void validateQueries(const std::shared_ptr<const World>& world) {
   for (std::size_t i = 0; i < world->queries().size(); ++i) {
     const Query& q = world->queries()[i];
@@ -430,12 +447,8 @@ void validateQueries(const std::shared_ptr<const World>& world) {
       if (!world->bounds().contains(p)) {
         throw WorldError(world->sourcePath() + ": " + field + ": outside the bounds");
       }
-      if (!checker.pointFree(p)) {
-        std::ostringstream what;
-        what << world->sourcePath() << ": " << field << ": in collision (clearance "
-             << checker.clearance(p).distance_m << " m for robot radius "
-             << checker.body().radius_m << " m)";
-        throw WorldError(what.str());
+      if (const std::optional<std::string> why = checker.endpointDefect(p)) {
+        throw WorldError(world->sourcePath() + ": " + field + ": " + *why);
       }
     };
     check(q.start, "start");

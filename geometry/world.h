@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "geometry/triangle_mesh.h"
+
 namespace limbic {
 
 /// Every number in a world file (coordinates, sizes, speeds, periods, angles, scales) and every
@@ -53,6 +55,9 @@ struct ObstacleInfo {
   std::size_t triangles = 0;                  ///< triangles after loading (0 for primitives)
   Eigen::AlignedBox3d world_aabb;             ///< at t = 0 for moving obstacles
   std::optional<MotionKind> motion;           ///< set for moving obstacles only
+  /// Repeated and internal triangles the loader dropped, and the parts left open (surfaces
+  /// with no interior); all zero for primitives.
+  MeshRepair repair;
 };
 
 /// Thrown for every malformed world: the message names the file and the field.

@@ -64,7 +64,7 @@ double violationTime(const PathViolation& violation, const std::vector<Eigen::Ve
 void requireFreeWithMargin(const std::shared_ptr<const World>& world, double radius_m,
                            double margin_m, const Eigen::Vector3d& p, const std::string& what) {
   const CollisionChecker checker(world, RobotBody::sphere(radius_m + margin_m));
-  if (!checker.pointFree(p)) {
+  if (!checker.endpointFree(p)) {
     std::ostringstream message;
     message << "co-design: " << what << " (" << p.transpose() << ") is outside the bounds or "
             << "closer than the robot radius + the " << margin_m << " m safety margin to an obstacle";

@@ -22,11 +22,8 @@ std::optional<std::string> endpointDefect(const CollisionChecker& checker,
     return pointText(p) + " is outside the world's bounds " + pointText(bounds.min) + " .. " +
            pointText(bounds.max);
   }
-  if (!checker.pointFree(p)) {
-    std::ostringstream what;
-    what << pointText(p) << " is in collision for robot radius " << checker.body().radius_m
-         << " m (clearance " << checker.clearance(p).distance_m << " m)";
-    return what.str();
+  if (const std::optional<std::string> why = checker.endpointDefect(p)) {
+    return pointText(p) + " is " + *why;
   }
   return std::nullopt;
 }

@@ -63,3 +63,5 @@ endif()
 limbic_add_cli_test(output_conventions_test)
 # The flock command's outputs: finite, unit-labelled, a diverged flock said once with exit 3.
 limbic_add_cli_test(flock_outputs_test)
+# Repaired solids and the one free tolerance, through `world` and `plan`.
+limbic_add_cli_test(geometry_trust_test)

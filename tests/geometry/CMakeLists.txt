@@ -8,6 +8,7 @@ limbic_add_test(test_world_errors SOURCES test_world_errors.cpp LIBS limbic::geo
 limbic_add_test(test_motion SOURCES test_motion.cpp LIBS limbic::geometry)
 limbic_add_test(test_triangle_mesh SOURCES test_triangle_mesh.cpp LIBS limbic::geometry)
 limbic_add_test(test_shipped_solids SOURCES test_shipped_solids.cpp LIBS limbic::geometry)
+limbic_add_test(test_mesh_formats SOURCES test_mesh_formats.cpp LIBS limbic::geometry)
 
 if(LIMBIC_BUILD_BENCHMARKS)
   add_executable(bench_collision_checker bench_collision_checker.cpp)

@@ -43,9 +43,38 @@ TEST(ShippedSolids, EveryPartOfEveryShippedMeshFileIsClosed) {
     const std::vector<TriangleMesh> parts = connectedParts(loadMeshFile(file));
     ASSERT_FALSE(parts.empty());
     std::size_t open = 0;
-    for (const TriangleMesh& part : parts) open += isClosed(part) ? 0 : 1;
+    MeshRepair repair;
+    std::vector<RepairedPart> repaired;
+    for (const TriangleMesh& part : parts) {
+      open += isClosed(part) ? 0 : 1;
+      repaired.push_back(repairPart(part, repair));
+    }
     EXPECT_EQ(open, 0u) << open << " of " << parts.size() << " parts are open surfaces";
-    EXPECT_EQ(closedSolids(parts).size(), parts.size());
+    EXPECT_EQ(closedSolids(repaired).size(), parts.size());
+  }
+}
+
+// The loader's repair (collapsing repeated triangles, cancelling internal faces) has nothing to
+// do on a shipped mesh: every one behaves exactly as it is written.
+TEST(ShippedSolids, RepairLeavesEveryShippedMeshAndWorldUntouched) {
+  for (const std::string& file : shippedMeshFiles()) {
+    SCOPED_TRACE(file);
+    MeshRepair repair;
+    for (const TriangleMesh& part : connectedParts(loadMeshFile(file))) {
+      const RepairedPart repaired = repairPart(part, repair);
+      EXPECT_EQ(repaired.mesh.triangles.size(), part.triangles.size());
+    }
+    EXPECT_EQ(repair.collapsed_triangles + repair.cancelled_triangles + repair.open_parts, 0u);
+  }
+  for (const std::string& file : shippedFiles("/worlds", ".yaml")) {
+    SCOPED_TRACE(file);
+    const auto world = World::load(file);
+    for (const auto* list : {&world->staticObstacles(), &world->movingObstacles()}) {
+      for (const ObstacleInfo& o : *list) {
+        EXPECT_EQ(o.repair.collapsed_triangles + o.repair.cancelled_triangles + o.repair.open_parts, 0u)
+            << o.name;
+      }
+    }
   }
 }
 

@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Internal to geometry/: checks of Collada and glTF files before assimp reads them. Debian's
+/// assimp 5.2 trusts what a file declares (counts, buffer sizes, buffer paths, node graphs);
+/// these checks hold every declaration to what the file (and its folder) really contains.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace limbic {
+
+/// Largest DAE, glTF or GLB file, and largest glTF buffer, that limbic reads.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
+
+/// Why a .dae file must not be given to assimp, or nullopt: larger than kMaxMeshFileBytes, no
+/// XML document with a COLLADA element, elements nested deeper than assimp's recursive
+/// readers can take, or a count or stride attribute that is no number or exceeds the file's
+/// size (assimp reserves what a count says). Well-formedness is left to assimp's XML parser,
+/// which refuses malformed XML cleanly.
+std::optional<std::string> daeDefect(const std::string& path);
+
+/// Why a .gltf (JSON) or .glb (binary) file must not be given to assimp, or nullopt: larger
+/// than kMaxMeshFileBytes, no glTF 2.0 JSON, nesting deeper than a recursive JSON reader can
+/// take, a buffer that is missing, smaller than it declares, larger than kMaxMeshFileBytes or
+/// outside the file's folder, a buffer view or accessor that reaches past its data, an
+/// accessor count out of range, a mesh without a float VEC3 POSITION accessor, an index out of
+/// range, sparse accessors, required extensions, or a node graph that is no forest.
+std::optional<std::string> gltfDefect(const std::string& path);
+std::optional<std::string> glbDefect(const std::string& path);
+
+}  // namespace limbic
