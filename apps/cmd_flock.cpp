@@ -157,7 +157,7 @@ FlockScenario requestedScenario(const FlockOptions& options, const FlockConfig& 
 void requireFreeStart(const FlockScenario& s) {
   if (!s.obstacles) return;
   for (const Eigen::Vector3d& q : initialFlock(s).q) {
-    if (s.obstacles->clearance(q) <= 0.0) {
+    if (s.obstacles->clearance(q) <= kFreeTolerance_m) {
       throw std::invalid_argument("--query: the start cube of the flock (side " + textNumber(s.init_side_m, 2) +
                                   " m) overlaps an obstacle; choose a query with a free start");
     }

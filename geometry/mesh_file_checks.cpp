@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -24,6 +25,8 @@ using Defect = std::optional<std::string>;
 constexpr int kMaxNesting = 128;
 /// Most elements one glTF accessor may declare.
 constexpr std::uint64_t kMaxAccessorCount = std::uint64_t{1} << 28;
+/// Most vertices the nodes of a glTF file may place (a mesh is copied once per node using it).
+constexpr std::uint64_t kMaxPlacedVertices = std::uint64_t{1} << 25;
 
 Defect tooLarge(const std::string& path) {
   std::error_code error;
@@ -196,6 +199,8 @@ class GltfChecker {
       std::uint64_t length = 0;
       if (Defect why = natural(*items[i], "byteLength", where, length, true)) return why;
       if (length > kMaxMeshFileBytes) return where + " declares more bytes than limbic reads";
+      total_bytes_ += length;
+      if (total_bytes_ > kMaxMeshFileBytes) return "the buffers declare more bytes than limbic reads";
       std::uint64_t available = 0;
       if (Defect why = bufferBytes(*items[i], i, where, available)) return why;
       if (available < length) {
@@ -226,12 +231,21 @@ class GltfChecker {
   static Defect dataUriBytes(const std::string& uri, const std::string& where,
                              std::uint64_t& bytes) {
     const std::size_t comma = uri.find(',');
-    if (comma == std::string::npos || uri.rfind(";base64", comma) != comma - 7) {
+    const std::string kBase64 = ";base64";
+    if (comma == std::string::npos || comma < 5 + kBase64.size() ||
+        uri.compare(comma - kBase64.size(), kBase64.size(), kBase64) != 0) {
       return where + ".uri is a data URI that is not base64";
     }
-    const std::size_t digits = uri.size() - comma - 1;
-    const std::size_t padding = std::count(uri.end() - std::min<std::size_t>(2, digits), uri.end(), '=');
-    bytes = digits / 4 * 3 - std::min<std::size_t>(padding, digits / 4 * 3);
+    const std::size_t padding_at = uri.find('=', comma + 1);
+    const std::size_t digits = std::min(padding_at, uri.size()) - comma - 1;
+    const bool valid = std::all_of(uri.begin() + comma + 1, uri.begin() + comma + 1 + digits, [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/';
+    });
+    const std::size_t padding = uri.size() - comma - 1 - digits;
+    if (!valid || padding > 2 || uri.find_first_not_of('=', comma + 1 + digits) != std::string::npos) {
+      return where + ".uri holds a character that is no base64 digit";
+    }
+    bytes = digits * 3 / 4;  // what the digits encode; padding adds nothing
     return std::nullopt;
   }
 
@@ -248,15 +262,14 @@ class GltfChecker {
     const fs::path file = folder_ / relative;
     const fs::path real = fs::weakly_canonical(file, error);
     const fs::path real_folder = fs::weakly_canonical(folder_, error);
-    const auto [folder_end, real_it] =
-        std::mismatch(real_folder.begin(), real_folder.end(), real.begin(), real.end());
+    const auto folder_end =
+        std::mismatch(real_folder.begin(), real_folder.end(), real.begin(), real.end()).first;
     if (error || folder_end != real_folder.end()) {
       return where + ".uri '" + uri + "' leads outside the glTF file's folder";
     }
     if (!fs::is_regular_file(real, error)) return where + ".uri '" + uri + "': no such file";
     bytes = fs::file_size(real, error);
     if (error) return where + ".uri '" + uri + "': " + error.message();
-    static_cast<void>(real_it);
     return std::nullopt;
   }
 
@@ -318,7 +331,8 @@ class GltfChecker {
         return where + ".count must lie in 1.." + std::to_string(kMaxAccessorCount);
       }
       const std::uint64_t stride = views_[view].stride > 0 ? views_[view].stride : element;
-      if (offset + (count - 1) * stride + element > views_[view].length) {
+      if (offset > views_[view].length ||
+          (count - 1) * stride + element > views_[view].length - offset) {
         return where + " reaches past the end of buffer view " + std::to_string(view);
       }
       accessors_.push_back(&accessor);
@@ -369,6 +383,7 @@ class GltfChecker {
     if (Defect why = list("meshes", items)) return why;
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::string where = "meshes[" + std::to_string(i) + "]";
+      std::uint64_t vertices = 0;
       const json* primitives = member(*items[i], "primitives");
       if (primitives == nullptr || !primitives->is_array() || primitives->empty()) {
         return where + " has no primitives";
@@ -378,7 +393,9 @@ class GltfChecker {
         const std::string at = where + ".primitives[" + std::to_string(p) + "]";
         if (!entry.is_object()) return at + " is no object";
         if (Defect why = primitive(entry, at)) return why;
+        vertices += (*accessors_[entry["attributes"]["POSITION"].get<std::size_t>()])["count"].get<std::uint64_t>();
       }
+      mesh_vertices_.push_back(vertices);
     }
     mesh_count_ = items.size();
     return std::nullopt;
@@ -391,9 +408,14 @@ class GltfChecker {
     if (Defect why = list("nodes", items)) return why;
     node_count_ = items.size();
     std::vector<std::int64_t> parent(items.size(), -1);
+    std::uint64_t placed = 0;
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::string where = "nodes[" + std::to_string(i) + "]";
       if (Defect why = index(*items[i], "mesh", where, mesh_count_)) return why;
+      if (const json* mesh = member(*items[i], "mesh")) placed += mesh_vertices_[mesh->get<std::size_t>()];
+      if (placed > kMaxPlacedVertices) {
+        return "the nodes place more than " + std::to_string(kMaxPlacedVertices) + " vertices";
+      }
       const json* children = member(*items[i], "children");
       if (children == nullptr) continue;
       if (!children->is_array()) return where + ".children is no array";
@@ -406,11 +428,20 @@ class GltfChecker {
         p = static_cast<std::int64_t>(i);
       }
     }
-    // With one parent each, a cycle is a walk up that never reaches a root.
-    for (std::size_t i = 0; i < items.size(); ++i) {
+    return cycleDefect(parent);
+  }
+
+  /// With one parent each, a cycle is a walk up that meets itself: each walk stops at a root
+  /// or at a node an earlier walk cleared, so every node is walked once.
+  static Defect cycleDefect(const std::vector<std::int64_t>& parent) {
+    enum : char { kUnseen, kOnWalk, kCleared };
+    std::vector<char> state(parent.size(), kUnseen);
+    for (std::size_t i = 0; i < parent.size(); ++i) {
       std::int64_t up = static_cast<std::int64_t>(i);
-      for (std::size_t steps = 0; up >= 0; ++steps, up = parent[up]) {
-        if (steps > items.size()) return "nodes[" + std::to_string(i) + "] is its own ancestor";
+      for (; up >= 0 && state[up] == kUnseen; up = parent[up]) state[up] = kOnWalk;
+      if (up >= 0 && state[up] == kOnWalk) return "nodes[" + std::to_string(up) + "] is its own ancestor";
+      for (up = static_cast<std::int64_t>(i); up >= 0 && state[up] == kOnWalk; up = parent[up]) {
+        state[up] = kCleared;
       }
     }
     return std::nullopt;
@@ -440,9 +471,11 @@ class GltfChecker {
   fs::path folder_;
   std::optional<std::uint64_t> bin_length_;
   std::vector<std::uint64_t> buffer_lengths_;
+  std::uint64_t total_bytes_ = 0;
   std::vector<View> views_;
   std::vector<const json*> accessors_;
   std::size_t mesh_count_ = 0;
+  std::vector<std::uint64_t> mesh_vertices_;  ///< POSITION elements of each mesh
   std::size_t node_count_ = 0;
 };
 
@@ -453,7 +486,8 @@ Defect gltfJsonDefect(const char* first, const char* last, const std::string& pa
   }
   const json doc = json::parse(first, last, nullptr, false);
   if (doc.is_discarded()) return std::string("the glTF JSON is malformed");
-  return GltfChecker(doc, fs::path(path).parent_path(), bin_length).check();
+  const fs::path folder = fs::path(path).parent_path();
+  return GltfChecker(doc, folder.empty() ? fs::path(".") : folder, bin_length).check();
 }
 
 std::uint32_t littleEndian32(const std::string& bytes, std::size_t at) {

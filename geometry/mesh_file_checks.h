@@ -24,8 +24,10 @@ std::optional<std::string> daeDefect(const std::string& path);
 /// than kMaxMeshFileBytes, no glTF 2.0 JSON, nesting deeper than a recursive JSON reader can
 /// take, a buffer that is missing, smaller than it declares, larger than kMaxMeshFileBytes or
 /// outside the file's folder, a buffer view or accessor that reaches past its data, an
-/// accessor count out of range, a mesh without a float VEC3 POSITION accessor, an index out of
-/// range, sparse accessors, required extensions, or a node graph that is no forest.
+/// accessor count out of range, a mesh without a float VEC3 POSITION accessor, an index into
+/// an array out of range, sparse accessors, morph targets, required extensions, or a node
+/// graph that is no forest. Index values inside buffers are left to assimp, which drops a
+/// triangle whose vertex index is out of range.
 std::optional<std::string> gltfDefect(const std::string& path);
 std::optional<std::string> glbDefect(const std::string& path);
 

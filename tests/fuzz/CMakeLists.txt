@@ -93,8 +93,9 @@ limbic_add_fuzzer(fuzz_world SOURCES fuzz_world.cpp
 
 # One mesh target per file type limbic reads; the extension picks assimp's reader (limbic
 # refuses files of any other extension before assimp sees them).
-foreach(ext obj stl ply)
+foreach(ext obj stl ply dae gltf glb)
   file(GLOB seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/meshes/*.${ext}
+                                    ${PROJECT_SOURCE_DIR}/tests/data/meshes/*.${ext}
                                     ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mesh/*.${ext})
   limbic_add_fuzzer(fuzz_mesh_${ext} SOURCES fuzz_mesh_loader.cpp SEEDS ${seeds}
                     DICT ${CMAKE_CURRENT_SOURCE_DIR}/mesh.dict

@@ -114,6 +114,12 @@ TEST(MeshFormats, AGltfWithItsBufferBesideItLoads) {
   EXPECT_NE(refusal("short.gltf", short_buffer).find("holds 4 bytes but declares 168"), std::string::npos);
 }
 
+/// `text` with its first `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 /// The message of the MeshLoadError that loading `text` as `name` raises ("" if it loads).
 std::string loadError(const testing::TempWorldDir& dir, const std::string& name,
                       const std::string& text) {
@@ -129,9 +135,7 @@ TEST(MeshFormats, MalformedGltfAndGlbAreRefusedNamingTheMesh) {
   testing::TempWorldDir dir;
   const std::string gltf = fileText(kMeshes + "box_data_uri.gltf");
   const auto with = [&gltf](const std::string& from, const std::string& to) {
-    std::string text = gltf;
-    text.replace(text.find(from), from.size(), to);
-    return text;
+    return replaced(gltf, from, to);
   };
   const std::pair<std::string, std::string> cases[] = {
       {"not JSON", "the glTF JSON is malformed"},
@@ -159,9 +163,7 @@ TEST(MeshFormats, MalformedDaeIsRefusedNamingTheMesh) {
   testing::TempWorldDir dir;
   const std::string dae = fileText(kMeshes + "box_cm_z_up.dae");
   const auto with = [&dae](const std::string& from, const std::string& to) {
-    std::string text = dae;
-    text.replace(text.find(from), from.size(), to);
-    return text;
+    return replaced(dae, from, to);
   };
   const std::pair<std::string, std::string> cases[] = {
       {"not XML", "no XML document with a COLLADA element"},
