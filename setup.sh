@@ -11,7 +11,7 @@
 set -eu
 
 PACKAGES="build-essential cmake pkg-config
-libeigen3-dev libfcl-dev libccd-dev libassimp-dev
+libeigen3-dev libfcl-dev libccd-dev libassimp-dev libxml2-dev
 libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
 libgtest-dev libgmock-dev libbenchmark-dev

@@ -17,7 +17,7 @@
 # libraries are static, so their private dependencies are linked by the consumer too:
 #   control         Eigen3, yaml-cpp, Threads (the flock step's worker pool)
 #   control_tuning  control + Ceres
-#   geometry        Eigen3, yaml-cpp, fcl, assimp
+#   geometry        Eigen3, yaml-cpp, fcl, assimp, LibXml2
 #   planning        geometry + control + ompl, Threads
 
 set(LIMBIC_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/limbic")

@@ -14,4 +14,4 @@ limbic_library(limbic_geometry geometry
   INTERNAL_HEADERS solid_geometry.h world_impl.h box_index.h mesh_file_checks.h)
 target_link_libraries(limbic_geometry
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl assimp::assimp yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE fcl assimp::assimp yaml-cpp LibXml2::LibXml2 $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -1,5 +1,8 @@
 #include "geometry/mesh_file_checks.h"
 
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -11,6 +14,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <vector>
 
 namespace limbic {
@@ -105,6 +109,120 @@ int jsonNesting(const char* first, const char* last) {
   return deepest;
 }
 
+/// Integers in the text of `node` (a <p> or <vcount>), or nullopt if a token is none.
+std::optional<std::vector<std::uint64_t>> integers(xmlNode* node) {
+  xmlChar* content = xmlNodeGetContent(node);
+  const std::string text = content == nullptr ? std::string() : reinterpret_cast<const char*>(content);
+  xmlFree(content);
+  std::vector<std::uint64_t> values;
+  const char* c = text.data();
+  const char* end = text.data() + text.size();
+  while (true) {
+    while (c != end && std::isspace(static_cast<unsigned char>(*c))) ++c;
+    if (c == end) return values;
+    std::uint64_t value = 0;
+    const auto [next, error] = std::from_chars(c, end, value);
+    if (error != std::errc() || (next != end && !std::isspace(static_cast<unsigned char>(*next)))) {
+      return std::nullopt;
+    }
+    values.push_back(value);
+    c = next;
+  }
+}
+
+std::string name(xmlNode* node) { return reinterpret_cast<const char*>(node->name); }
+
+std::uint64_t attribute(xmlNode* node, const char* key) {
+  xmlChar* value = xmlGetProp(node, reinterpret_cast<const xmlChar*>(key));
+  std::uint64_t number = 0;
+  if (value != nullptr) {
+    const std::string text = reinterpret_cast<const char*>(value);
+    std::from_chars(text.data(), text.data() + text.size(), number);
+  }
+  xmlFree(value);
+  return number;
+}
+
+/// A Collada primitive list (<triangles>, <polylist>, ...) whose <p> index lists do not hold
+/// what its count, <vcount> and inputs declare: assimp 5.2 reads past such a list and
+/// allocates what the garbage says.
+Defect primitiveDefect(xmlNode* primitive) {
+  const std::string kind = name(primitive);
+  const std::uint64_t count = attribute(primitive, "count");
+  std::uint64_t inputs = 1;  // indices per vertex: the largest input offset + 1
+  std::vector<std::vector<std::uint64_t>> lists;
+  std::optional<std::vector<std::uint64_t>> vcount;
+  for (xmlNode* child = primitive->children; child != nullptr; child = child->next) {
+    if (child->type != XML_ELEMENT_NODE) continue;
+    const std::string child_name = name(child);
+    if (child_name == "input") {
+      constexpr std::uint64_t kMaxOffset = 1024;  // far more inputs than any Collada writer gives
+      if (attribute(child, "offset") > kMaxOffset) return "<" + kind + "> has an input offset beyond 1024";
+      inputs = std::max(inputs, attribute(child, "offset") + 1);
+    }
+    if (child_name == "ph") return "<" + kind + "> holds polygons with holes (<ph>), which limbic does not read";
+    if (child_name != "p" && child_name != "vcount") continue;
+    std::optional<std::vector<std::uint64_t>> values = integers(child);
+    if (!values) return "<" + kind + "> has a <" + child_name + "> that is not a list of indices";
+    if (child_name == "vcount") vcount = std::move(values);
+    else lists.push_back(std::move(*values));
+  }
+  std::uint64_t indices = 0;
+  for (const auto& list : lists) indices += list.size();
+  const auto mismatch = [&](std::uint64_t expected) -> Defect {
+    if (indices == expected) return std::nullopt;
+    return "<" + kind + " count=\"" + std::to_string(count) + "\"> needs " +
+           std::to_string(expected) + " indices in <p>, has " + std::to_string(indices);
+  };
+  if (kind == "triangles") return mismatch(3 * count * inputs);
+  if (kind == "lines") return mismatch(2 * count * inputs);
+  if (kind == "polylist") {
+    if (!vcount || vcount->size() != count) return "<polylist> needs one <vcount> entry per polygon";
+    std::uint64_t corners = 0;
+    for (const std::uint64_t v : *vcount) corners += std::min<std::uint64_t>(v, std::uint64_t{1} << 32);
+    return mismatch(corners * inputs);
+  }
+  // <polygons>, <trifans>, <tristrips>, <linestrips>: one <p> per primitive.
+  if (lists.size() != count) return "<" + kind + "> needs one <p> per primitive";
+  for (const auto& list : lists) {
+    if (list.size() % inputs != 0) return "<" + kind + "> has a <p> that is no whole number of vertices";
+  }
+  return std::nullopt;
+}
+
+/// Walks the element tree (its depth is bounded by kMaxNesting before this runs).
+Defect primitivesDefect(xmlNode* node) {
+  static const char* const kPrimitives[] = {"triangles", "polylist", "polygons", "trifans",
+                                            "tristrips", "lines", "linestrips"};
+  for (; node != nullptr; node = node->next) {
+    if (node->type != XML_ELEMENT_NODE) continue;
+    const std::string element = name(node);
+    const bool primitive = std::any_of(std::begin(kPrimitives), std::end(kPrimitives),
+                                       [&element](const char* k) { return element == k; });
+    if (primitive) {
+      if (Defect why = primitiveDefect(node)) return why;
+    } else if (Defect why = primitivesDefect(node->children)) {
+      return why;
+    }
+  }
+  return std::nullopt;
+}
+
+/// Parses the document with libxml2 (no network, no entity substitution, no messages) and
+/// checks its primitive lists. A DTD is refused: assimp's XML parser does not read one, so
+/// the two parsers could disagree on what the document holds.
+Defect colladaDocumentDefect(const std::string& text, const std::string& path) {
+  constexpr int kOptions = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  const std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
+      xmlReadMemory(text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, kOptions),
+      &xmlFreeDoc);
+  if (!doc) return std::string("malformed XML");
+  if (doc->intSubset != nullptr) return std::string("the document has a DTD, which limbic does not read");
+  xmlNode* root = xmlDocGetRootElement(doc.get());
+  if (root == nullptr || name(root) != "COLLADA") return std::string("the root element is not COLLADA");
+  return primitivesDefect(root->children);
+}
+
 }  // namespace
 
 std::optional<std::string> daeDefect(const std::string& path) {
@@ -117,10 +235,10 @@ std::optional<std::string> daeDefect(const std::string& path) {
   if (xmlNesting(text) > kMaxNesting) {
     return "elements nested deeper than " + std::to_string(kMaxNesting);
   }
-  for (const char* name : {"count", "stride"}) {
-    if (Defect why = attributeDefect(text, name, text.size())) return why;
+  for (const char* key : {"count", "stride"}) {
+    if (Defect why = attributeDefect(text, key, text.size())) return why;
   }
-  return std::nullopt;
+  return colladaDocumentDefect(text, path);
 }
 
 namespace {

@@ -16,8 +16,9 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 /// Why a .dae file must not be given to assimp, or nullopt: larger than kMaxMeshFileBytes, no
 /// XML document with a COLLADA element, elements nested deeper than assimp's recursive
 /// readers can take, or a count or stride attribute that is no number or exceeds the file's
-/// size (assimp reserves what a count says). Well-formedness is left to assimp's XML parser,
-/// which refuses malformed XML cleanly.
+/// size (assimp reserves what a count says), XML that libxml2 finds malformed, a DTD, or a
+/// primitive list (<triangles>, <polylist>, ...) whose <p> indices are not as many as its
+/// count, <vcount> and inputs declare (assimp reads past them).
 std::optional<std::string> daeDefect(const std::string& path);
 
 /// Why a .gltf (JSON) or .glb (binary) file must not be given to assimp, or nullopt: larger

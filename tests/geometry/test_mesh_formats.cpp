@@ -169,8 +169,12 @@ TEST(MeshFormats, MalformedDaeIsRefusedNamingTheMesh) {
       {"not XML", "no XML document with a COLLADA element"},
       {with("count=\"12\"", "count=\"999999999999\""), "exceeds what a file of"},
       {with("count=\"12\"", "count=\"-1\""), "is no count"},
-      {with("</COLLADA>", ""), ""},  // unterminated: assimp's XML parser refuses it
-      {with("<p>0 2 3", "<p>0 2 99"), ""},
+      {with("</COLLADA>", ""), "malformed XML"},
+      {with("<COLLADA", "<!DOCTYPE COLLADA [<!ENTITY a \"b\">]>\n<COLLADA"), "has a DTD"},
+      // Found by fuzzing: assimp read past the short list and allocated gigabytes.
+      {with("<p>0 2 3 0 3 1", "<p>0 2 3 03 1"), "needs 36 indices in <p>, has 35"},
+      {with("<p>0 2 3", "<p>0 2 x"), "is not a list of indices"},
+      {with("<p>0 2 3", "<p>0 2 99"), ""},  // an index past the 8 vertices: assimp refuses it
   };
   for (const auto& [text, why] : cases) {
     const std::string error = loadError(dir, "bad.dae", text);
