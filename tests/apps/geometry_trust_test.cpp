@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -93,6 +94,37 @@ TEST(GeometryTrust, WorldRefusesAQueryInsideADoubledBox) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(joined(run.stderr_lines).find("queries[0].start: in collision"), std::string::npos)
       << joined(run.stderr_lines);
+}
+
+// A Collada mesh (centimetres, Z_UP) stands on z with `up_axis: z`; a malformed glTF is bad
+// input naming the mesh.
+TEST(GeometryTrust, WorldReadsADaeAndRefusesAMalformedGltf) {
+  const fs::path dir = testing::freshScratch("trust_formats");
+  fs::copy_file(fs::path(LIMBIC_SOURCE_DIR) / "tests/data/meshes/box_cm_z_up.dae", dir / "box.dae");
+  std::ofstream(dir / "bad.gltf") << "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"byteLength\": 8, \"uri\": \"../x.bin\"}]}";
+  const auto world = [&dir](const std::string& mesh) {
+    const fs::path file = dir / "world.yaml";
+    std::ofstream(file) << "bounds: {min: [-1, -1, -1], max: [5, 5, 5]}\nrobot_radius: 0.2\n"
+                           "obstacles:\n  - mesh: {" << mesh << "}\n"
+                           "queries:\n  - {name: q, start: [4, 4, 4], goal: [4, 4, 0.5]}\n";
+    return file.string();
+  };
+  const auto json = testing::runLimbic({"world", world("file: box.dae, up_axis: z"), "--json"}, dir);
+  ASSERT_EQ(json.exit_code, 0) << joined(json.stderr_lines);
+  const nlohmann::json summary = nlohmann::json::parse(json.stdout_text);
+  const nlohmann::json& box = summary["static_obstacles"][0];
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(box["aabb_min"][k].get<double>(), 0.0, 1e-6);
+    EXPECT_NEAR(box["aabb_max"][k].get<double>(), k + 1.0, 1e-6);  // 1 x 2 x 3 m, z up
+  }
+  const auto bad = testing::runLimbic({"world", world("file: bad.gltf")}, dir);
+  EXPECT_EQ(bad.exit_code, 2);
+  ASSERT_EQ(bad.stderr_lines.size(), 1u) << joined(bad.stderr_lines);
+  EXPECT_NE(bad.stderr_lines[0].find("obstacles[0].mesh.file: mesh '"), std::string::npos);
+  EXPECT_NE(bad.stderr_lines[0].find("bad.gltf': buffers[0].uri '../x.bin' is not a file in the "
+                                     "glTF file's folder"),
+            std::string::npos)
+      << bad.stderr_lines[0];
 }
 
 // The cube's face x = 6 and a robot of radius 0.3: a start at x = 6.3 + gap is `gap` from it.
