@@ -208,6 +208,82 @@ Defect primitivesDefect(xmlNode* node) {
   return std::nullopt;
 }
 
+/// Every <node> element of the document by its id (nodes without an id have no name to be
+/// instanced by), and every <node> in document order.
+void collectNodes(xmlNode* node, std::map<std::string, xmlNode*>& by_id, std::vector<xmlNode*>& all) {
+  for (; node != nullptr; node = node->next) {
+    if (node->type != XML_ELEMENT_NODE) continue;
+    if (name(node) == "node") {
+      all.push_back(node);
+      xmlChar* id = xmlGetProp(node, reinterpret_cast<const xmlChar*>("id"));
+      if (id != nullptr) by_id.emplace(reinterpret_cast<const char*>(id), node);
+      xmlFree(id);
+    }
+    collectNodes(node->children, by_id, all);
+  }
+}
+
+/// The nodes a <node> places: its child <node>s and the ones its <instance_node>s name.
+std::vector<xmlNode*> placedNodes(xmlNode* node, const std::map<std::string, xmlNode*>& by_id) {
+  std::vector<xmlNode*> placed;
+  for (xmlNode* child = node->children; child != nullptr; child = child->next) {
+    if (child->type != XML_ELEMENT_NODE) continue;
+    if (name(child) == "node") placed.push_back(child);
+    if (name(child) != "instance_node") continue;
+    xmlChar* url = xmlGetProp(child, reinterpret_cast<const xmlChar*>("url"));
+    const std::string target = url == nullptr ? std::string() : reinterpret_cast<const char*>(url);
+    xmlFree(url);
+    const auto it = target.empty() ? by_id.end() : by_id.find(target.substr(1));
+    if (it != by_id.end()) placed.push_back(it->second);
+  }
+  return placed;
+}
+
+std::uint64_t geometryInstances(xmlNode* node) {
+  std::uint64_t count = 0;
+  for (xmlNode* child = node->children; child != nullptr; child = child->next) {
+    count += child->type == XML_ELEMENT_NODE && name(child) == "instance_geometry";
+  }
+  return count;
+}
+
+/// Nodes must form no cycle through <instance_node> (assimp follows them recursively, without
+/// end) and place at most kMaxPlacedGeometries geometries in all (each instance is copied).
+/// An iterative depth-first walk: a node is finished once every node it places is.
+Defect nodeGraphDefect(xmlNode* root) {
+  constexpr std::uint64_t kMaxPlacedGeometries = std::uint64_t{1} << 20;
+  std::map<std::string, xmlNode*> by_id;
+  std::vector<xmlNode*> all;
+  collectNodes(root, by_id, all);
+  std::map<xmlNode*, std::uint64_t> placed_geometries;  // finished nodes
+  std::map<xmlNode*, bool> on_path;
+  for (xmlNode* start : all) {
+    std::vector<std::pair<xmlNode*, bool>> stack = {{start, false}};
+    while (!stack.empty()) {
+      auto [node, expanded] = stack.back();
+      stack.pop_back();
+      if (placed_geometries.count(node) > 0) continue;
+      const std::vector<xmlNode*> placed = placedNodes(node, by_id);
+      if (expanded) {
+        std::uint64_t total = geometryInstances(node);
+        for (xmlNode* p : placed) total = std::min(total + placed_geometries[p], kMaxPlacedGeometries + 1);
+        if (total > kMaxPlacedGeometries) return "the nodes place more than 2^20 geometries";
+        placed_geometries[node] = total;
+        on_path[node] = false;
+        continue;
+      }
+      if (on_path[node]) return std::string("a node instances itself through <instance_node>");
+      on_path[node] = true;
+      stack.push_back({node, true});
+      for (xmlNode* p : placed) {
+        if (on_path[p]) return std::string("a node instances itself through <instance_node>");
+        if (placed_geometries.count(p) == 0) stack.push_back({p, false});
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 /// Parses the document with libxml2 (no network, no entity substitution, no messages) and
 /// checks its primitive lists. A DTD is refused: assimp's XML parser does not read one, so
 /// the two parsers could disagree on what the document holds.
@@ -220,7 +296,8 @@ Defect colladaDocumentDefect(const std::string& text, const std::string& path) {
   if (doc->intSubset != nullptr) return std::string("the document has a DTD, which limbic does not read");
   xmlNode* root = xmlDocGetRootElement(doc.get());
   if (root == nullptr || name(root) != "COLLADA") return std::string("the root element is not COLLADA");
-  return primitivesDefect(root->children);
+  if (Defect why = primitivesDefect(root->children)) return why;
+  return nodeGraphDefect(root->children);
 }
 
 }  // namespace

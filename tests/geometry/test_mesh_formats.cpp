@@ -175,6 +175,12 @@ TEST(MeshFormats, MalformedDaeIsRefusedNamingTheMesh) {
       {with("<p>0 2 3 0 3 1", "<p>0 2 3 03 1"), "needs 36 indices in <p>, has 35"},
       {with("<p>0 2 3", "<p>0 2 x"), "is not a list of indices"},
       {with("<p>0 2 3", "<p>0 2 99"), ""},  // an index past the 8 vertices: assimp refuses it
+      // assimp follows <instance_node> without end (a stack overflow).
+      {replaced(with("<library_visual_scenes>",
+                     "<library_nodes><node id=\"loop\"><instance_node url=\"#loop\"/></node>"
+                     "</library_nodes><library_visual_scenes>"),
+                "<instance_geometry url=\"#box\"/></node>", "<instance_node url=\"#loop\"/></node>"),
+       "a node instances itself through <instance_node>"},
   };
   for (const auto& [text, why] : cases) {
     const std::string error = loadError(dir, "bad.dae", text);
