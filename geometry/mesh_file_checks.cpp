@@ -2,6 +2,7 @@
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
+#include <libxml/xmlerror.h>
 
 #include <nlohmann/json.hpp>
 
@@ -284,11 +285,38 @@ Defect nodeGraphDefect(xmlNode* root) {
   return std::nullopt;
 }
 
+/// While alive, libxml2's messages on this thread (some, such as encoding errors, ignore
+/// XML_PARSE_NOERROR) go nowhere; the handlers before it are restored after it.
+class SilentXmlErrors {
+ public:
+  SilentXmlErrors()
+      : generic_(xmlGenericError), generic_context_(xmlGenericErrorContext),
+        structured_(xmlStructuredError), structured_context_(xmlStructuredErrorContext) {
+    xmlSetGenericErrorFunc(nullptr, &ignoreMessage);
+    xmlSetStructuredErrorFunc(nullptr, &ignoreError);
+  }
+  ~SilentXmlErrors() {
+    xmlSetGenericErrorFunc(generic_context_, generic_);
+    xmlSetStructuredErrorFunc(structured_context_, structured_);
+  }
+  SilentXmlErrors(const SilentXmlErrors&) = delete;
+  SilentXmlErrors& operator=(const SilentXmlErrors&) = delete;
+
+ private:
+  static void ignoreMessage(void*, const char*, ...) {}
+  static void ignoreError(void*, xmlErrorPtr) {}
+  xmlGenericErrorFunc generic_;
+  void* generic_context_;
+  xmlStructuredErrorFunc structured_;
+  void* structured_context_;
+};
+
 /// Parses the document with libxml2 (no network, no entity substitution, no messages) and
 /// checks its primitive lists. A DTD is refused: assimp's XML parser does not read one, so
 /// the two parsers could disagree on what the document holds.
 Defect colladaDocumentDefect(const std::string& text, const std::string& path) {
   constexpr int kOptions = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+  const SilentXmlErrors silent;
   const std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
       xmlReadMemory(text.data(), static_cast<int>(text.size()), path.c_str(), nullptr, kOptions),
       &xmlFreeDoc);

@@ -127,6 +127,24 @@ TEST(GeometryTrust, WorldReadsADaeAndRefusesAMalformedGltf) {
       << bad.stderr_lines[0];
 }
 
+// libxml2 reports some errors (an encoding it cannot convert) outside its parser options; the
+// user still sees one line.
+TEST(GeometryTrust, AnUnconvertibleDaeIsOneLineOfBadInput) {
+  const fs::path dir = testing::freshScratch("trust_encoding");
+  const char bytes[] =
+      "<?xml version=\"1.0\" encoding=\"SHIFT_JIS\"?>\n<COLLADA><a>\xff\xfe\0\0\xd8\0\xdc\0\0\0\0\0 x</a>"
+      "</COLLADA>\n";
+  std::ofstream(dir / "enc.dae", std::ios::binary).write(bytes, sizeof bytes - 1);
+  const fs::path file = dir / "world.yaml";
+  std::ofstream(file) << "bounds: {min: [0, 0, 0], max: [10, 10, 4]}\n"
+                         "obstacles:\n  - mesh: {file: enc.dae}\n"
+                         "queries:\n  - {name: q, start: [1, 1, 2], goal: [9, 9, 2]}\n";
+  const auto run = testing::runLimbic({"world", file.string()}, dir);
+  EXPECT_EQ(run.exit_code, 2);
+  ASSERT_EQ(run.stderr_lines.size(), 1u) << joined(run.stderr_lines);
+  EXPECT_NE(run.stderr_lines[0].find("enc.dae': malformed XML"), std::string::npos) << run.stderr_lines[0];
+}
+
 // The cube's face x = 6 and a robot of radius 0.3: a start at x = 6.3 + gap is `gap` from it.
 // Every start is either refused as bad input or planned from; none is a timeout (exit 3).
 TEST(GeometryTrust, AStartNearAFaceIsRefusedOrPlannedFromNeverATimeout) {
