@@ -61,7 +61,8 @@ struct ProblemDefect {
 };
 
 /// The one validation every planner's solve goes through: a checker is set; start and goal
-/// are finite, inside the bounds and free for the checker's body; the goal tolerance is finite,
+/// are finite, inside the bounds and free for the checker's body (CollisionChecker::endpointFree,
+/// so that a path can leave them); the goal tolerance is finite,
 /// >= 0 and below the world's largest extent; the time limit is finite, > 0 and at most
 /// kMaxTimeLimit_s. nullopt when the problem is well posed.
 std::optional<ProblemDefect> problemDefect(const PlanningProblem& problem);
