@@ -133,15 +133,92 @@ std::optional<std::vector<std::uint64_t>> integers(xmlNode* node) {
 
 std::string name(xmlNode* node) { return reinterpret_cast<const char*>(node->name); }
 
-std::uint64_t attribute(xmlNode* node, const char* key) {
+/// The attribute's text, or nullopt when the element has none.
+std::optional<std::string> property(xmlNode* node, const char* key) {
   xmlChar* value = xmlGetProp(node, reinterpret_cast<const xmlChar*>(key));
-  std::uint64_t number = 0;
-  if (value != nullptr) {
-    const std::string text = reinterpret_cast<const char*>(value);
-    std::from_chars(text.data(), text.data() + text.size(), number);
-  }
+  if (value == nullptr) return std::nullopt;
+  std::string text = reinterpret_cast<const char*>(value);
   xmlFree(value);
+  return text;
+}
+
+/// A non-negative integer attribute (`fallback` when absent), or nullopt when it is no number.
+std::optional<std::uint64_t> attribute(xmlNode* node, const char* key, std::uint64_t fallback = 0) {
+  const std::optional<std::string> text = property(node, key);
+  if (!text) return fallback;
+  std::uint64_t number = 0;
+  const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), number);
+  if (error != std::errc() || end != text->data() + text->size()) return std::nullopt;
   return number;
+}
+
+Defect notANumber(xmlNode* node, const char* key) {
+  return "<" + name(node) + "> has an attribute " + key + " that is no number";
+}
+
+/// Calls visit(element) for every element under `node`, depth first; stops at a defect.
+template <typename Visit>
+Defect forEachElement(xmlNode* node, Visit visit) {
+  for (; node != nullptr; node = node->next) {
+    if (node->type != XML_ELEMENT_NODE) continue;
+    if (Defect why = visit(node)) return why;
+    if (Defect why = forEachElement(node->children, visit)) return why;
+  }
+  return std::nullopt;
+}
+
+std::uint64_t tokenCount(xmlNode* node) {
+  xmlChar* content = xmlNodeGetContent(node);
+  std::uint64_t tokens = 0;
+  bool in_token = false;
+  for (const xmlChar* c = content; c != nullptr && *c != 0; ++c) {
+    const bool space = std::isspace(*c) != 0;
+    tokens += !space && !in_token;
+    in_token = !space;
+  }
+  xmlFree(content);
+  return tokens;
+}
+
+/// Every data array (<float_array>, <int_array>, ...) holds as many values as its count says,
+/// and every <accessor> reads within the array it names: assimp 5.2 dereferences what an
+/// accessor points at without looking.
+Defect sourcesDefect(xmlNode* root) {
+  std::map<std::string, std::uint64_t> array_values;
+  Defect why = forEachElement(root, [&](xmlNode* node) -> Defect {
+    const std::string element = name(node);
+    if (element.size() < 6 || element.compare(element.size() - 6, 6, "_array") != 0) return std::nullopt;
+    const std::optional<std::uint64_t> count = attribute(node, "count", ~std::uint64_t{0});
+    if (!count || *count != tokenCount(node)) {
+      return "<" + element + "> does not hold as many values as its count says";
+    }
+    if (const std::optional<std::string> id = property(node, "id")) array_values[*id] = *count;
+    return std::nullopt;
+  });
+  if (why) return why;
+  return forEachElement(root, [&](xmlNode* node) -> Defect {
+    if (name(node) != "accessor") return std::nullopt;
+    const std::optional<std::string> source = property(node, "source");
+    const auto array = source && !source->empty() ? array_values.find(source->substr(1)) : array_values.end();
+    if (array == array_values.end()) return std::string("an <accessor> names no data array of the file");
+    const std::optional<std::uint64_t> count = attribute(node, "count", ~std::uint64_t{0});
+    const std::optional<std::uint64_t> stride = attribute(node, "stride", 1);
+    const std::optional<std::uint64_t> offset = attribute(node, "offset", 0);
+    // An absent count reads as the largest number, which no file of kMaxMeshFileBytes can hold.
+    if (!count || !stride || !offset || *stride == 0 || *count > kMaxMeshFileBytes ||
+        *offset > array->second) {
+      return std::string("an <accessor> lacks a valid count, stride or offset");
+    }
+    std::uint64_t params = 0;
+    for (xmlNode* child = node->children; child != nullptr; child = child->next) {
+      params += child->type == XML_ELEMENT_NODE && name(child) == "param";
+    }
+    // Counts and strides are at most the file's size (checked before), so this cannot overflow.
+    if (params > *stride || *offset + *count * *stride > array->second) {
+      return "an <accessor> of '" + *source + "' reads past its " + std::to_string(array->second) + " values";
+    }
+    return std::nullopt;
+  });
 }
 
 /// A Collada primitive list (<triangles>, <polylist>, ...) whose <p> index lists do not hold
@@ -149,7 +226,9 @@ std::uint64_t attribute(xmlNode* node, const char* key) {
 /// allocates what the garbage says.
 Defect primitiveDefect(xmlNode* primitive) {
   const std::string kind = name(primitive);
-  const std::uint64_t count = attribute(primitive, "count");
+  const std::optional<std::uint64_t> declared = attribute(primitive, "count");
+  if (!declared) return notANumber(primitive, "count");
+  const std::uint64_t count = *declared;
   std::uint64_t inputs = 1;  // indices per vertex: the largest input offset + 1
   std::vector<std::vector<std::uint64_t>> lists;
   std::optional<std::vector<std::uint64_t>> vcount;
@@ -158,8 +237,10 @@ Defect primitiveDefect(xmlNode* primitive) {
     const std::string child_name = name(child);
     if (child_name == "input") {
       constexpr std::uint64_t kMaxOffset = 1024;  // far more inputs than any Collada writer gives
-      if (attribute(child, "offset") > kMaxOffset) return "<" + kind + "> has an input offset beyond 1024";
-      inputs = std::max(inputs, attribute(child, "offset") + 1);
+      const std::optional<std::uint64_t> offset = attribute(child, "offset");
+      if (!offset) return notANumber(child, "offset");
+      if (*offset > kMaxOffset) return "<" + kind + "> has an input offset beyond 1024";
+      inputs = std::max(inputs, *offset + 1);
     }
     if (child_name == "ph") return "<" + kind + "> holds polygons with holes (<ph>), which limbic does not read";
     if (child_name != "p" && child_name != "vcount") continue;
@@ -324,6 +405,7 @@ Defect colladaDocumentDefect(const std::string& text, const std::string& path) {
   if (doc->intSubset != nullptr) return std::string("the document has a DTD, which limbic does not read");
   xmlNode* root = xmlDocGetRootElement(doc.get());
   if (root == nullptr || name(root) != "COLLADA") return std::string("the root element is not COLLADA");
+  if (Defect why = sourcesDefect(root->children)) return why;
   if (Defect why = primitivesDefect(root->children)) return why;
   return nodeGraphDefect(root->children);
 }

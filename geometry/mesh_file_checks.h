@@ -18,7 +18,8 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 /// readers can take, or a count or stride attribute that is no number or exceeds the file's
 /// size (assimp reserves what a count says), XML that libxml2 finds malformed, a DTD, or a
 /// primitive list (<triangles>, <polylist>, ...) whose <p> indices are not as many as its
-/// count, <vcount> and inputs declare (assimp reads past them), or nodes that instance
+/// count, <vcount> and inputs declare (assimp reads past them), a data array not holding as
+/// many values as its count, an <accessor> reading past its array, or nodes that instance
 /// themselves through <instance_node> or place more than 2^20 geometries in all.
 std::optional<std::string> daeDefect(const std::string& path);
 

@@ -175,6 +175,11 @@ TEST(MeshFormats, MalformedDaeIsRefusedNamingTheMesh) {
       {with("<p>0 2 3 0 3 1", "<p>0 2 3 03 1"), "needs 36 indices in <p>, has 35"},
       {with("<p>0 2 3", "<p>0 2 x"), "is not a list of indices"},
       {with("<p>0 2 3", "<p>0 2 99"), ""},  // an index past the 8 vertices: assimp refuses it
+      // Found by fuzzing: an array without its count, and the accessor reading it, crashed assimp.
+      {with("<float_array id=\"box-pos-array\" count=\"24\">", "<float_array id=\"box-pos-array\">"),
+       "<float_array> does not hold as many values as its count says"},
+      {with("count=\"8\" stride=\"3\"", "count=\"9\" stride=\"3\""), "reads past its 24 values"},
+      {with("offset=\"0\"", "offset=\"B\""), "<input> has an attribute offset that is no number"},
       // assimp follows <instance_node> without end (a stack overflow).
       {replaced(with("<library_visual_scenes>",
                      "<library_nodes><node id=\"loop\"><instance_node url=\"#loop\"/></node>"
