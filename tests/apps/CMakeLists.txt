@@ -66,3 +66,5 @@ limbic_add_cli_test(flock_outputs_test)
 # Outputs written whole or not at all: a full tmpfs (mounted by the test as root, else skipped),
 # a SIGTERM in the write phase, two runs on one --out, a reused --out.
 limbic_add_cli_test(safe_writes_test)
+# Repaired solids and the one free tolerance, through `world` and `plan`.
+limbic_add_cli_test(geometry_trust_test)
