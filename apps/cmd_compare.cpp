@@ -100,7 +100,7 @@ int runCompare(const CompareOptions& options) {
     throw std::invalid_argument("--html: a shard holds only part of the study; write pages after limbic merge");
   const CompareStudy study(config);  // every input check happens here, before any run
   OutputFolder out(options.out_dir, "--out");
-  if (!options.html_file.empty()) prepareOutputFile(options.html_file, "--html");
+  if (!options.html_file.empty()) preparePageFile(options.html_file, "--html");
   const CompareResults results = study.run(terminalProgress("compare"));
   const std::string& dir = options.out_dir;
   if (config.shard) {

@@ -297,7 +297,7 @@ int runFlock(const FlockOptions& options) {
   validateRates(agent_config);
   // A flock run owns its scenario's folder: runs of other scenarios may share --out.
   OutputFolder out((fs::path(options.out_dir) / scenario.name).string(), "--out");
-  if (options.html_given) prepareOutputFile(options.html_file, "--html");
+  if (options.html_given) preparePageFile(options.html_file, "--html");
   const fs::path dir = out.stagingDir();
 
   nlohmann::json summary = {{"scenario", scenario.name},

@@ -370,7 +370,7 @@ int runFly(const FlyOptions& options) {
   OutputFolder out(options.out_dir, "--out");
   const fs::path out_dir(out.stagingDir());
   const std::string html_file = htmlFile(options, false);
-  if (!html_file.empty()) prepareOutputFile(html_file, "--html");
+  if (!html_file.empty()) preparePageFile(html_file, "--html");
   std::vector<SceneFlight> scene_flights;
   const bool flat = scenarios.size() == 1 && flown.size() == 1;
   std::vector<FlightResult> results;

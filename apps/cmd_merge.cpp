@@ -27,7 +27,26 @@ std::string shardFile(const std::string& path) {
   return (std::filesystem::path(path) / kCompareShardFile).string();
 }
 
+std::filesystem::path resolved(const std::filesystem::path& path) {
+  std::error_code error;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path.empty() ? "." : path, error);
+  return error ? path.lexically_normal() : canonical;
+}
+
+/// The merged study may not land in a shard's own folder: its manifest lists the shard file,
+/// which the merge's commit would retire.
+void requireOutOutsideShards(const MergeOptions& options) {
+  const std::filesystem::path out = resolved(options.out_dir);
+  for (const std::string& dir : options.shard_dirs) {
+    if (resolved(std::filesystem::path(shardFile(dir)).parent_path()) == out) {
+      throw std::invalid_argument("--out: " + options.out_dir + " is the folder of the shard " + dir +
+                                  "; merge into another folder");
+    }
+  }
+}
+
 int runMerge(const MergeOptions& options) {
+  requireOutOutsideShards(options);
   std::vector<std::string> files;
   for (const std::string& dir : options.shard_dirs) files.push_back(shardFile(dir));
   const CompareResults results = mergeCompareShards(files);  // every check before any output

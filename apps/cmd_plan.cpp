@@ -162,7 +162,7 @@ int runPlan(const PlanOptions& options) {
   const PlannerParams params = plannerParams(options);
   std::unique_ptr<Planner> planner = makePlanner(options.planner, params);
   OutputFolder out(options.out_dir, "--out");
-  if (!options.html_file.empty()) prepareOutputFile(options.html_file, "--html");
+  if (!options.html_file.empty()) preparePageFile(options.html_file, "--html");
 
   PlanSummary summary{world->name(), query.name, planner->name(), planner->params(),
                       planner->solve(problem), {}};

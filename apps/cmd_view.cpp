@@ -31,7 +31,7 @@ int runView(const ViewOptions& options) {
     scene.paths.push_back({name, queries.empty() ? "" : queries.front().name, 0, true,
                            readPathCsv(file, "--path")});
   }
-  prepareOutputFile(options.out_file, "--out");
+  preparePageFile(options.out_file, "--out");
   writeLoneFile(options.out_file,
                 [&](const std::string& file) { std::cout << writeScenePageNoted(scene, file, file) << "\n"; });
   return kExitOk;

@@ -122,7 +122,7 @@ int runCoDesignFlights(const CoDesignFlyRequest& request,
   const Query& query = requestedQuery(*world, request.query);
   const double radius_m = query.robot_radius_m.value_or(world->defaultRobotRadius());
   OutputFolder out(request.out_dir, "--out");  // first: the default page lies in it
-  if (!request.html_file.empty()) prepareOutputFile(request.html_file, "--html");
+  if (!request.html_file.empty()) preparePageFile(request.html_file, "--html");
   const CollisionChecker body_checker(world, RobotBody::sphere(radius_m));
   Scene scene = worldScene(*world, {query}, "codesign");
 

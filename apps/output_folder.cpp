@@ -121,6 +121,11 @@ void prepareOutputFile(const std::string& file, const std::string& flag) {
   if (file.empty()) throw std::invalid_argument(flag + ": empty file name");
   std::error_code error;
   if (fs::is_directory(file, error)) throw std::invalid_argument(flag + ": " + file + " is a directory");
+  // A device or a FIFO would be replaced by the renamed file, not written into.
+  const fs::file_status status = fs::status(file, error);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    throw std::invalid_argument(flag + ": " + file + " is not a regular file");
+  }
   const fs::path parent = fs::absolute(file, error).parent_path();
   fs::path folder = parent;
   while (!fs::exists(folder, error) && folder.has_relative_path()) folder = folder.parent_path();
@@ -131,6 +136,13 @@ void prepareOutputFile(const std::string& file, const std::string& flag) {
   const int made = folder == parent ? ::access(folder.c_str(), W_OK | X_OK) : ::mkdir(probe.c_str(), 0700);
   if (made != 0) throw std::invalid_argument(flag + ": cannot write " + file + " (" + systemReason(errno) + ")");
   if (folder != parent) ::rmdir(probe.c_str());
+}
+
+void preparePageFile(const std::string& file, const std::string& flag) {
+  if (fs::path(file).extension() != ".html") {
+    throw std::invalid_argument(flag + ": the page's file name must end in .html, got '" + file + "'");
+  }
+  prepareOutputFile(file, flag);
 }
 
 void writeLoneFile(const std::string& file, const std::function<void(const std::string&)>& write) {

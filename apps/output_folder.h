@@ -20,6 +20,9 @@ namespace limbic::app {
 /// the nearest folder above it that exists, is writable); creates nothing. Throws
 /// std::invalid_argument "<flag>: ..." otherwise.
 void prepareOutputFile(const std::string& file, const std::string& flag);
+/// As prepareOutputFile for an HTML page, whose name must end in .html: so that a page given
+/// inside a command's --out can never take the name of one of its data files.
+void preparePageFile(const std::string& file, const std::string& flag);
 
 /// Writes a file that belongs to no output folder (view's page, tune's gains file): creates its
 /// folder, then `write(file)` with signals deferred, so a kill never leaves its temporary behind.

@@ -24,10 +24,21 @@ std::string keyText(const YAML::Node& key, const std::string& where) {
   return key.Scalar();
 }
 
-/// Walks maps and sequences below `node`; `where` names the node's place in the file.
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& where) {
+/// A config file is a few hundred nodes; past this many the walk is expanding aliases, which
+/// share nodes, so nested ones grow exponentially (an alias bomb).
+constexpr std::size_t kMaxNodes = 100'000;
+
+/// Walks maps and sequences below `node`; `where` names the node's place in the file and
+/// `visited` counts the nodes walked so far.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& where, std::size_t& visited) {
+  if (++visited > kMaxNodes) {
+    throw std::invalid_argument(where + ": more than " + std::to_string(kMaxNodes) +
+                                " YAML nodes (aliases that expand without bound?)");
+  }
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) rejectDuplicateKeys(node[i], where + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      rejectDuplicateKeys(node[i], where + "[" + std::to_string(i) + "]", visited);
+    }
     return;
   }
   if (!node.IsMap()) return;
@@ -35,7 +46,7 @@ void rejectDuplicateKeys(const YAML::Node& node, const std::string& where) {
   for (const auto& entry : node) {
     const std::string key = keyText(entry.first, where);
     if (!seen.insert(key).second) throw std::invalid_argument(where + ": duplicate field '" + key + "'");
-    rejectDuplicateKeys(entry.second, where + ": " + key);
+    rejectDuplicateKeys(entry.second, where + ": " + key, visited);
   }
 }
 
@@ -58,7 +69,8 @@ YAML::Node loadFile(const std::string& path) {
     throw std::invalid_argument(path + ": cannot read (" + e.msg + ")");
   }
   if (!root.IsMap()) throw std::invalid_argument(path + ": expected a YAML map at the top level");
-  rejectDuplicateKeys(root, path);
+  std::size_t visited = 0;
+  rejectDuplicateKeys(root, path, visited);
   return root;
 }
 

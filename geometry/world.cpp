@@ -73,8 +73,9 @@ class WorldParser {
                           "moving_obstacles", "queries"});
     auto impl = std::make_unique<World::Impl>();
     impl->source_path = path_;
-    impl->name = root["name"] ? text(root["name"], "name")
-                              : std::filesystem::path(path_).stem().string();
+    impl->name = plainName(root["name"] ? text(root["name"], "name")
+                                        : std::filesystem::path(path_).stem().string(),
+                           "name");
     if (root["solvable"]) impl->solvable = boolean(root["solvable"], "solvable");
     impl->bounds = bounds(required(root, "bounds", ""), "bounds");
     if (root["robot_radius"]) {
@@ -167,6 +168,18 @@ class WorldParser {
   std::string text(const YAML::Node& node, const std::string& path) const {
     if (!node.IsScalar()) fail(path, "expected a string");
     return node.Scalar();
+  }
+  /// Names end up in CSV cells, plot legends and file names, unquoted: non-empty, and no
+  /// control character, comma or double quote.
+  std::string plainName(const std::string& value, const std::string& path) const {
+    const bool plain = !value.empty() && std::none_of(value.begin(), value.end(), [](unsigned char c) {
+      return c < 0x20 || c == 0x7f || c == ',' || c == '"';
+    });
+    if (!plain) fail(path, "a name must be non-empty, without commas, double quotes or control characters");
+    return value;
+  }
+  std::string name(const YAML::Node& node, const std::string& path) const {
+    return plainName(text(node, path), path);
   }
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& path) const {
     if (!node.IsSequence() || node.size() != 3) fail(path, "expected [x, y, z]");
@@ -275,7 +288,7 @@ class WorldParser {
   }
 
   std::string obstacleName(const YAML::Node& entry, const std::string& path) const {
-    return entry["name"] ? text(entry["name"], child(path, "name")) : path;
+    return entry["name"] ? name(entry["name"], child(path, "name")) : path;
   }
 
   void parseStatic(const YAML::Node& list, World::Impl& impl) const {
@@ -416,7 +429,7 @@ class WorldParser {
       const YAML::Node entry = list[i];
       expectKeys(entry, query_path, {"name", "start", "goal", "robot_radius"});
       Query q;
-      q.name = text(required(entry, "name", query_path), child(query_path, "name"));
+      q.name = name(required(entry, "name", query_path), child(query_path, "name"));
       const bool duplicate = std::any_of(out.begin(), out.end(),
                                          [&q](const Query& other) { return other.name == q.name; });
       if (duplicate) fail(child(query_path, "name"), "duplicate query name '" + q.name + "'");

@@ -50,6 +50,10 @@ int writeAllAndSync(int fd, std::string_view content) {
 
 void writeFileWhole(const std::string& file, std::string_view content) {
   if (file.empty()) fail("''", "empty file name");
+  // The rename would replace a device or a FIFO by a regular file.
+  std::error_code status_error;
+  const fs::file_status status = fs::status(file, status_error);
+  if (fs::exists(status) && !fs::is_regular_file(status)) fail(file, "not a regular file");
   std::string temporary;
   const int fd = createTemporary(fs::path(file), temporary);
   if (fd < 0) fail(file, systemReason(errno));

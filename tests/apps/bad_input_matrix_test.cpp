@@ -2,6 +2,7 @@
 // with exactly one line on stderr that names it, and nothing is written to --out. Each row of
 // the matrix is one input a hostile or careless user could give.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -62,6 +63,9 @@ void writeBadFiles(const fs::path& d) {
   write("garbage.stl", "solid nothing\nthis is not an stl\n");
   write("nan_mesh.yaml", meshWorld("file: nan.obj"));
   write("short_row_path.csv", "x,y,z\n1,2,3\n1,2\n");
+  write("comma_name.yaml", "name: \"a,b\"\n" + kBounds + kQueries);
+  write("newline_query.yaml", kBounds + "queries:\n  - {name: \"q\\nr\", start: [1, 5, 1], goal: [9, 5, 1]}\n");
+  ::mkfifo((d / "fifo.html").c_str(), 0600);
   write("extra_column_path.csv", "x_m,y_m,z_m\n1,2,3\n1,2,3,4\n");
   write("trailing_garbage_path.csv", "x_m,y_m,z_m\n1,2,3\n1,2,3abc\n");
   write("spaced_header_path.csv", "x_m,y_m,z_m,t_s\n1,2,3,0\n");
@@ -168,6 +172,15 @@ void writeBadFiles(const fs::path& d) {
     return pid.substr(0, at) + kp + pid.substr(pid.find(',', at));
   };
   write("gain_huge.yaml", pidWithAltitudeKp("1e300"));
+  // Nine aliases of nine aliases ... eight levels deep: 9^8 nodes if walked naively.
+  std::string bomb = "controller: pid\na0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  for (int level = 1; level <= 8; ++level) {
+    const std::string below = "*a" + std::to_string(level - 1);
+    bomb += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [" + below;
+    for (int k = 1; k < 9; ++k) bomb += ", " + below;
+    bomb += "]\n";
+  }
+  write("gains_alias_bomb.yaml", bomb);
   write("gain_list.yaml", pidWithAltitudeKp("[1, 2]"));
   write("params_duplicate.yaml", params + "mass_kg: 1.0\n");
   write("params_typo.yaml", params + "mas_kg: 1.0\n");
@@ -394,6 +407,12 @@ const std::vector<BadInput>& badInputs() {
       {"fly_gain_list", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gain_list.yaml", "--out", "@O"}, "altitude: field 'kp' is not a number"},
       {"tune_init_gain_huge", {"tune", "--controller", "pid", "--scenario", "takeoff", "--init", "@D/gain_huge.yaml", "--out", "@O"}, "altitude: field 'kp' must be in [0, 1e+06]"},
       {"tune_init_gain_list", {"tune", "--controller", "pid", "--scenario", "takeoff", "--init", "@D/gain_list.yaml", "--out", "@O"}, "altitude: field 'kp' is not a number"},
+      {"view_out_fifo", {"view", "@S/worlds/window.yaml", "--out", "@D/fifo.html"}, "fifo.html is not a regular file"},
+      {"plan_html_names_a_data_file", {"plan", "@S/worlds/window.yaml", "--html", "@O/summary.json", "--out", "@O"}, "--html: the page's file name must end in .html"},
+      {"fly_gains_alias_bomb", {"fly", "--scenario", "takeoff", "--controller", "pid", "--gains", "@D/gains_alias_bomb.yaml", "--out", "@O"}, "YAML nodes"},
+      {"world_name_with_comma", {"world", "@D/comma_name.yaml"}, "comma_name.yaml: name: a name must be non-empty"},
+      {"plan_query_name_with_newline", {"plan", "@D/newline_query.yaml", "--out", "@O"}, "queries[0].name: a name must be"},
+      {"merge_out_is_a_shard_folder", {"merge", "@D/empty_shard", "--out", "@D/empty_shard"}, "is the folder of the shard"},
       {"view_no_out", {"view", "@S/worlds/window.yaml"}, "--out"},
       {"view_out_unwritable", {"view", "@S/worlds/window.yaml", "--out", "/proc/limbic/page.html"}, "--out"},
       {"plan_html_unwritable", {"plan", "@S/worlds/window.yaml", "--html", "/proc/limbic/page.html", "--out", "@O"}, "--html"},

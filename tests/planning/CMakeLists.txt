@@ -6,6 +6,7 @@ limbic_add_test(test_ompl_checker SOURCES test_ompl_checker.cpp LIBS limbic::pla
 limbic_add_test(test_ompl_console SOURCES test_ompl_console.cpp LIBS limbic::planning limbic::ompl)
 limbic_add_test(test_path_metrics SOURCES test_path_metrics.cpp LIBS limbic::planning)
 limbic_add_test(test_benchmark_log SOURCES test_benchmark_log.cpp LIBS limbic::planning)
+limbic_add_test(test_output_file SOURCES test_output_file.cpp LIBS limbic::planning)
 # The interpreter found at configure time reads ompl_benchmark_statistics' database (sqlite3).
 target_compile_definitions(test_benchmark_log PRIVATE
   LIMBIC_PYTHON="$<$<BOOL:${Python3_Interpreter_FOUND}>:${Python3_EXECUTABLE}>")
