@@ -13,6 +13,11 @@
 namespace limbic {
 
 void TriangleMesh::append(const TriangleMesh& other) {
+  // Appending a mesh to itself would read the vectors while they grow.
+  if (&other == this) {
+    append(TriangleMesh(other));
+    return;
+  }
   const int offset = static_cast<int>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   for (const Eigen::Vector3i& t : other.triangles) triangles.push_back(t.array() + offset);

@@ -18,7 +18,7 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> triangles;
 
   bool empty() const { return triangles.empty(); }
-  /// Appends `other`, re-indexing its triangles.
+  /// Appends `other` (which may be this mesh), re-indexing its triangles.
   void append(const TriangleMesh& other);
   /// Every vertex mapped through `transform`.
   TriangleMesh transformed(const Eigen::Affine3d& transform) const;
