@@ -6,6 +6,7 @@ Needs LIMBIC_EXECUTABLE (set by ctest) and the limbic package on PYTHONPATH.
 """
 
 import csv
+import fcntl
 import json
 import os
 import socket
@@ -138,3 +139,18 @@ def test_a_bad_study_fails_with_one_line_and_exit_2(cluster, tmp_path):
     assert done.returncode == 2, done.stderr
     last = done.stderr.strip().splitlines()[-1]
     assert last.startswith("limbic.sweep: error: shard ") and "nope" in last, done.stderr
+
+
+def test_an_out_folder_another_limbic_run_holds_is_refused(cluster, tmp_path):
+    out = tmp_path / "held"
+    out.mkdir()
+    with open(out / ".limbic-lock", "w") as lock:
+        fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        done = subprocess.run(
+            [sys.executable, "-m", "limbic.sweep", WORLD, *STUDY, "--scheduler", cluster,
+             "--shards", "2", "--limbic", LIMBIC, "--no-plots", "--out", str(out)],
+            capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.strip().splitlines() == [
+        f"limbic.sweep: error: --out: output folder {out} is in use by another limbic run"]
+    assert not (out / "shards").exists()

@@ -17,6 +17,8 @@ compiled bindings.
 """
 
 import argparse
+import contextlib
+import fcntl
 import os
 import shutil
 import subprocess
@@ -25,7 +27,9 @@ import tempfile
 import time
 
 SHARD_FILE = "shard.json"  # kCompareShardFile in planning/evaluation/compare_shard.h
+LOCK_FILE = ".limbic-lock"  # kLockFile in apps/output_folder.cpp: limbic's own runs honour it
 EXIT_BAD_INPUT = 2
+EXIT_TASK_FAILED = 3
 
 
 class SweepError(Exception):
@@ -139,8 +143,47 @@ def progress(message, quiet):
         print(f"sweep: {message}", file=sys.stderr, flush=True)
 
 
+@contextlib.contextmanager
+def owned_folder(out):
+    """Holds `out` as limbic's commands do (flock on its lock file) while the shards run, so
+    that no other limbic run writes there meanwhile; released before the merge takes it."""
+    os.makedirs(out, exist_ok=True)
+    lock_file = os.path.join(out, LOCK_FILE)
+    fd = os.open(lock_file, os.O_RDWR | os.O_CREAT, 0o666)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise SweepError(f"--out: output folder {out} is in use by another limbic run") from None
+        yield
+        with contextlib.suppress(OSError):
+            if os.fstat(fd).st_ino == os.stat(lock_file).st_ino:
+                os.unlink(lock_file)
+    finally:
+        os.close(fd)
+
+
+def write_whole(path, text):
+    """`text` to `path` whole or not at all: a temporary beside it, then a rename."""
+    folder = os.path.dirname(path)
+    try:
+        fd, temporary = tempfile.mkstemp(dir=folder, prefix="." + os.path.basename(path) + ".tmp-")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as out:
+                out.write(text)
+                out.flush()
+                os.fsync(out.fileno())
+            os.replace(temporary, path)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(temporary)
+            raise
+    except OSError as error:
+        raise SweepError(f"cannot write {path}: {error.strerror}", EXIT_TASK_FAILED) from None
+
+
 def run_on(client, args, limbic):
-    """Sends the shards to `client`'s cluster, saves them and merges; returns merge's status."""
+    """Sends the shards to `client`'s cluster and saves them; returns the merge command."""
     import cloudpickle
     from distributed import as_completed
 
@@ -179,8 +222,7 @@ def run_on(client, args, limbic):
                 raise SweepError(f"shard {k}/{shards}: {error}", error.code) from None
             shard_dir = os.path.join(shard_root, str(k))
             os.makedirs(shard_dir, exist_ok=True)
-            with open(os.path.join(shard_dir, SHARD_FILE), "w", encoding="utf-8") as out:
-                out.write(text)
+            write_whole(os.path.join(shard_dir, SHARD_FILE), text)
             shard_dirs.append(shard_dir)
             progress(f"shard {k}/{shards} done in {seconds:.2f} s on {host} "
                      f"({done_count}/{shards}, {time.perf_counter() - started:.1f} s)",
@@ -193,21 +235,28 @@ def run_on(client, args, limbic):
         merge.append("--no-plots")
     progress("merging: " + " ".join(merge[:2]) + f" <{shards} shards> --out {args.out}",
              args.quiet)
-    return subprocess.run(merge, check=False).returncode
+    return merge
+
+
+def run_shards(args, limbic):
+    """The shards on the given scheduler, or on a local cluster; returns the merge command."""
+    from distributed import Client, LocalCluster
+
+    if args.scheduler:
+        with Client(args.scheduler, timeout="30s") as client:
+            return run_on(client, args, limbic)
+    with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        return run_on(client, args, limbic)
 
 
 def main(argv=None):
     try:
         args = parse_args(sys.argv[1:] if argv is None else argv)
         limbic = find_limbic(args.limbic)
-        from distributed import Client, LocalCluster
-
-        if args.scheduler:
-            with Client(args.scheduler, timeout="30s") as client:
-                return run_on(client, args, limbic)
-        with LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
-                          dashboard_address=None) as cluster, Client(cluster) as client:
-            return run_on(client, args, limbic)
+        with owned_folder(args.out):
+            merge = run_shards(args, limbic)
+        return subprocess.run(merge, check=False).returncode
     except SweepError as error:
         print(f"limbic.sweep: error: {error}", file=sys.stderr)
         return error.code
