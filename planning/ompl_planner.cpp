@@ -253,10 +253,12 @@ Path toPath(const og::PathGeometric& geometric) {
 PlanResult startInGoalRegion(const PlanningProblem& problem) {
   PlanResult result;
   result.path = {problem.start};
-  if (problem.start != problem.goal && problem.checker->segmentFree(problem.start, problem.goal)) {
+  const bool distinct = problem.start != problem.goal;
+  if (distinct && problem.checker->segmentFree(problem.start, problem.goal)) {
     result.path.push_back(problem.goal);
   }
-  result.stats.collision_checks = 2;  // the segment, then the path's own validation
+  // The segment when start and goal differ, then the path's own validation (one check).
+  result.stats.collision_checks = (distinct ? 1 : 0) + 1;
   result.status = problem.checker->validatePath(result.path) ? PlannerStatus::kApproximateSolution
                                                               : PlannerStatus::kExactSolution;
   return result;
